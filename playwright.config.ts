@@ -18,13 +18,6 @@ export default defineConfig({
   workers: process.env.CI ? 2 : 2,
   retries: 0,
   reporter: [['list']],
-  // 'site': what `npm test` runs. 'gates': the quality gates of the whole site (axe in both schemes on
-  // every page, phones, weight and rendering budgets, faults and leaks), `npm run test:gates`; they
-  // take longer than the time budget of `npm test` on a 2-core machine.
-  projects: [
-    { name: 'site', testIgnore: /(a11y|faults|budgets)\.spec\.ts$/ },
-    { name: 'gates', testMatch: /(a11y|faults|budgets)\.spec\.ts$/ },
-  ],
   use: {
     baseURL: `http://127.0.0.1:${PORT}/`,
     browserName: 'chromium',

@@ -36,6 +36,9 @@ try {
   for (const cat of Object.values(lhr.categories)) console.log(`  ${cat.title.padEnd(16)} ${Math.round((cat.score ?? 0) * 100)}`);
   const m = (id) => lhr.audits[id]?.displayValue ?? 'n/a';
   console.log(`  FCP ${m('first-contentful-paint')}, LCP ${m('largest-contentful-paint')}, TBT ${m('total-blocking-time')}, CLS ${m('cumulative-layout-shift')}, SI ${m('speed-index')}`);
+  // Where the time goes, for the next engineer: the DOM's size, the main thread's work by kind.
+  const work = lhr.audits['mainthread-work-breakdown']?.details?.items ?? [];
+  console.log(`  DOM ${m('dom-size')}; main thread ${m('mainthread-work-breakdown')}: ${work.slice(0, 4).map((w) => `${w.groupLabel} ${Math.round(w.duration)} ms`).join(', ')}`);
   for (const cat of Object.values(lhr.categories)) {
     const failing = cat.auditRefs.map((r) => lhr.audits[r.id]).filter((a) => a && a.score !== null && a.score < 1 && a.scoreDisplayMode !== 'informative' && a.scoreDisplayMode !== 'manual' && a.scoreDisplayMode !== 'notApplicable');
     if (cat.id !== 'performance' && failing.length) console.log(`  ${cat.title}: ${failing.map((a) => a.id).join(', ')}`);

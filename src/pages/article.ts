@@ -41,13 +41,15 @@ function watch(): void {
     { rootMargin: '400px 0px' },
   );
   for (const f of figures) observer.observe(f);
-  // A figure scrolled past while the page was busy (mounting another demo) may never be seen
-  // intersecting; mount whatever is above the bottom of the screen on the next quiet frame.
+  // A figure passed while the page was busy (mounting another demo) may never be seen
+  // intersecting; on the next quiet frame, mount whatever is within a screen of the viewport. (A jump
+  // to a link far down mounts the demos there, not every demo above them.)
   let scheduled = false;
   const catchUp = (): void => {
     scheduled = false;
     for (const f of figures) {
-      if (f.dataset.mountStarted || f.getBoundingClientRect().top > innerHeight + 400) continue;
+      const r = f.getBoundingClientRect();
+      if (f.dataset.mountStarted || r.top > innerHeight + 400 || r.bottom < -innerHeight - 400) continue;
       observer.unobserve(f);
       mount(f);
     }

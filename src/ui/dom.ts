@@ -78,9 +78,12 @@ export function prefersReducedMotion(): boolean {
 }
 
 let overflowWatcher: ResizeObserver | null = null;
+let contentWatcher: MutationObserver | null = null;
 /**
  * Makes a box that scrolls sideways (a wide equation) reachable from the keyboard: it takes a tab
- * stop only while its content is wider than it is.
+ * stop only while its content is wider than it is. Checked when the box is resized and when its
+ * content changes (a live equation typeset anew), in the ResizeObserver's turn, without forcing a
+ * layout.
  */
 export function keyboardScrollable<T extends HTMLElement>(el: T): T {
   overflowWatcher ??= new ResizeObserver((entries) => {
@@ -95,6 +98,14 @@ export function keyboardScrollable<T extends HTMLElement>(el: T): T {
       }
     }
   });
+  // Observing again makes the ResizeObserver report the box once more, on the next frame.
+  contentWatcher ??= new MutationObserver((records) => {
+    for (const box of new Set(records.map((r) => r.target as HTMLElement))) {
+      overflowWatcher!.unobserve(box);
+      overflowWatcher!.observe(box);
+    }
+  });
   overflowWatcher.observe(el);
+  contentWatcher.observe(el, { childList: true });
   return el;
 }

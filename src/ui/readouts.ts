@@ -1,9 +1,8 @@
-// Live readouts: a demo's numbers and live equations, typeset with KaTeX (loaded with the demo, not
-// with the page). The host calls update() at most once per animation frame; an unchanged line is
+// Live readouts: a demo's numbers and live equations (TeX typeset as MathML by ./tex.ts). The host calls update() at most once per animation frame; an unchanged line is
 // not typeset again.
-import katex from 'katex';
 import type { Readout } from '../demos/contract.ts';
 import { h, keyboardScrollable } from './dom.ts';
+import { renderTex } from './tex.ts';
 
 export interface ReadoutPanel {
   readonly element: HTMLElement;
@@ -32,7 +31,7 @@ export function buildReadouts(): ReadoutPanel {
         slot.key = key;
         if ('tex' in r) {
           slot.value.classList.toggle('readout-display', !!r.display);
-          katex.render(r.tex, slot.value, { displayMode: !!r.display, throwOnError: false, output: 'htmlAndMathml' });
+          renderTex(slot.value, r.tex, !!r.display);
         } else {
           slot.value.classList.remove('readout-display');
           slot.value.textContent = r.text;

@@ -1,50 +1,42 @@
-// Accessibility: axe-core finds nothing on any page in either colour scheme; the keyboard alone
+// Accessibility: axe-core finds nothing on any page in either colour scheme (the article: in
+// budgets.spec.ts; reduced motion: in embedding.spec.ts, with the strict-CSP tour); the keyboard alone
 // reaches and changes a demo; canvases have text alternatives; phones get no sideways scroll,
 // 44-pixel controls, equations that scroll in their own box, and a swipe over a demo scrolls.
-import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
-import { DEMO_IDS, expect, scrollThrough, settle, test, waitForPane } from './fixtures.ts';
+import { axe, DEMO_IDS, expect, scrollThrough, settle, test, waitForPane } from './fixtures.ts';
 
-async function axe(page: Page, what: string): Promise<void> {
-  // KaTeX's visual layer is aria-hidden and huge (a span a glyph); its MathML twin is checked.
-  const results = await new AxeBuilder({ page })
-    .withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'best-practice'])
-    .exclude('.katex-html')
-    .analyze();
-  const found = results.violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.length} × ${v.nodes[0]?.target.join(' ')} — ${v.help}`);
-  expect(found, `axe violations on ${what}`).toEqual([]);
+/** axe on the page as it is, in the light scheme, and its colours again in the dark one. */
+async function axeBothSchemes(page: Page, what: string): Promise<void> {
+  await page.emulateMedia({ colorScheme: 'light' });
+  await axe(page, `${what} (light)`);
+  await page.emulateMedia({ colorScheme: 'dark' });
+  await axe(page, `${what} (dark)`, true);
 }
 
-for (const scheme of ['light', 'dark'] as const) {
-  test.describe(`axe, ${scheme} scheme`, () => {
-    test.use({ colorScheme: scheme });
-
-    test('the article, every demo mounted', async ({ page }) => {
-      test.setTimeout(300_000);
-      await page.goto('index.html');
-      await scrollThrough(page);
-      await page.evaluate(() => window.scrollTo(0, 0));
-      await axe(page, `the article (${scheme})`);
-    });
-
-    test("the instructors' page", async ({ page }) => {
+// The article is checked by axe in budgets.spec.ts, in the same scroll-through as its budgets. The
+// embed pages in two halves, which run side by side.
+const HALF = Math.ceil(DEMO_IDS.length / 2);
+for (const [part, ids] of [
+  [1, DEMO_IDS.slice(0, HALF)],
+  [2, DEMO_IDS.slice(HALF)],
+] as const) {
+  test(`axe, both schemes: ${part === 1 ? "the instructors' page and" : "the embed page's list and"} embed pages ${part} of 2`, async ({ page }) => {
+    test.setTimeout(240_000);
+    if (part === 1) {
       await page.goto('instructors.html');
       await expect(page.locator('.catalogue-card').first()).toBeVisible();
-      await axe(page, `the instructors' page (${scheme})`);
-    });
-
-    test('every embed page', async ({ page }) => {
-      test.setTimeout(300_000);
-      for (const id of DEMO_IDS) {
-        await page.goto(`embed.html?demo=${id}`);
-        await expect(page.locator('.demo--mounted')).toBeVisible();
-        await page.waitForTimeout(200);
-        await axe(page, `embed.html?demo=${id} (${scheme})`);
-      }
+      await axeBothSchemes(page, "the instructors' page");
+    } else {
       await page.goto('embed.html?demo=nothing-here');
       await expect(page.locator('.demo-list li').first()).toBeVisible();
-      await axe(page, `the embed page's list of demos (${scheme})`);
-    });
+      await axeBothSchemes(page, "the embed page's list of demos");
+    }
+    for (const id of ids) {
+      await page.goto(`embed.html?demo=${id}`);
+      await expect(page.locator('.demo--mounted')).toBeVisible();
+      await page.waitForTimeout(200);
+      await axeBothSchemes(page, `embed.html?demo=${id}`);
+    }
   });
 }
 
@@ -104,9 +96,13 @@ test('the 3D view: the canvas is hidden from assistive technology, each view has
 test.describe('phones', () => {
   test.use({ viewport: { width: 360, height: 740 }, hasTouch: true, isMobile: true, deviceScaleFactor: 2 });
 
-  test('no page scrolls sideways, controls are at least 44 px tall, wide equations scroll in their own box', async ({ page }) => {
+  for (const [what, urls] of [
+    ['the article', ['index.html']],
+    ["the instructors' page and every embed page", ['instructors.html', ...DEMO_IDS.map((id) => `embed.html?demo=${id}`)]],
+  ] as const) {
+  test(`${what}: no sideways scroll, controls at least 44 px tall, wide equations scroll in their own box`, async ({ page }) => {
     test.setTimeout(300_000);
-    for (const url of ['index.html', 'instructors.html', ...DEMO_IDS.map((id) => `embed.html?demo=${id}`)]) {
+    for (const url of urls) {
       await page.goto(url);
       if (url === 'index.html') await scrollThrough(page);
       else await page.waitForTimeout(400);
@@ -127,15 +123,17 @@ test.describe('phones', () => {
       );
       expect(small, `${url}: controls under 44 px`).toEqual([]);
     }
-    await page.goto('index.html');
+    if (urls[0] !== 'index.html') return;
     const wide = await page.evaluate(() =>
       [...document.querySelectorAll<HTMLElement>('.eq')].map((eq) => ({ scroll: eq.scrollWidth > eq.clientWidth, overflowX: getComputedStyle(eq).overflowX, right: eq.getBoundingClientRect().right })),
     );
+    expect(wide.filter((eq) => eq.scroll).length, 'equations wider than the phone').toBeGreaterThan(0);
     for (const eq of wide) {
       expect(eq.overflowX).toBe('auto');
       expect(eq.right).toBeLessThanOrEqual(360);
     }
   });
+  }
 
   test('a one-finger swipe over a demo scrolls the page, until the reader engages the view', async ({ page }) => {
     await page.goto('index.html#demo-rotate-vector');
@@ -171,19 +169,4 @@ test.describe('phones', () => {
     expect(await page.evaluate(() => window.scrollY)).toBe(scroll1);
     expect(await camera()).not.toEqual(cam0);
   });
-});
-
-test('prefers-reduced-motion: nothing animates on its own', async ({ browser }) => {
-  const context = await browser.newContext({ reducedMotion: 'reduce' });
-  const page = await context.newPage();
-  await page.goto('index.html');
-  await scrollThrough(page);
-  await page.evaluate(() => window.scrollTo(0, 0));
-  await page.waitForTimeout(500);
-  const a = await page.evaluate(() => window.__quaternionExplainer!.stats());
-  await page.waitForTimeout(1500);
-  const b = await page.evaluate(() => window.__quaternionExplainer!.stats());
-  expect(b.frames - a.frames).toBe(0);
-  expect(await page.locator('button[aria-pressed="true"].play-button').count()).toBe(0);
-  await context.close();
 });

@@ -1,10 +1,14 @@
-// Speed and weight budgets on the production build, and the rendering budget: the figures are
-// printed every run. Budgets: JavaScript before the text and first equation ≤ 40 KB gzipped; all
-// JavaScript of the article ≤ 250 KB; the whole article as first loaded ≤ 500 KB (gzipped).
+// The whole article on the production build, scrolled through once, and everything measured on the
+// way: the weight budgets (printed every run), one WebGL2 context for every demo, a drawn pixel of
+// the expected colour, no draw while idle, nothing drawn out of sight, and axe in both colour
+// schemes. Budgets: JavaScript before the text and first equation ≤ 40 KB gzipped; all JavaScript
+// of the article ≤ 250 KB; the whole article as first loaded ≤ 500 KB (gzipped).
 import { readFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
-import { contexts, expect, scrollThrough, test, waitForQuiet } from './fixtures.ts';
+import { Vector3 } from 'three';
+import { LIGHT } from '../../src/stage/palette.ts';
+import { axe, contexts, countNear, expect, hexToRgb, projectInTest, scrollThrough, shot, test, waitForPane, waitForQuiet } from './fixtures.ts';
 
 const DIST = resolve(process.env.E2E_DIST ?? 'dist');
 const KB = 1000;
@@ -23,8 +27,8 @@ test('JavaScript needed before the text and the first equation are on screen: at
   expect(total).toBeLessThanOrEqual(40 * KB);
 });
 
-test('the whole article as first loaded, and all its JavaScript, within budget; three.js loads only with a demo', async ({ page }) => {
-  test.setTimeout(240_000);
+test('the article scrolled through: weight within budget, one WebGL2 context, drawn pixels, idle and out-of-sight views draw nothing, axe in both schemes', async ({ page }) => {
+  test.setTimeout(300_000);
   const bodies: { url: string; type: string; size: number }[] = [];
   const pending: Promise<void>[] = [];
   page.on('response', (r) => {
@@ -39,30 +43,28 @@ test('the whole article as first loaded, and all its JavaScript, within budget; 
   await page.goto('index.html');
   await page.waitForLoadState('load');
   await Promise.all(pending);
-  const atTop = bodies.filter((b) => b.type === 'script').map((b) => b.url);
+  const atTop = bodies.filter((b) => b.type === 'script').map((b) => b.url.split('/').pop()!);
+  const firstLoad = bodies.reduce((s, b) => s + b.size, 0);
+
+  // Weight: before any demo came near, three.js was not among the scripts.
+  expect(atTop.some((u) => /three|stage/.test(u)), `scripts at the top: ${atTop.join(', ')}`).toBe(false);
   await scrollThrough(page);
   await page.waitForLoadState('networkidle');
   await Promise.all(pending);
   const sum = (f: (b: (typeof bodies)[number]) => boolean): number => bodies.filter(f).reduce((s, b) => s + b.size, 0);
   const js = sum((b) => b.type === 'script');
   const all = sum(() => true);
-  const fonts = sum((b) => b.type === 'font');
-  const css = sum((b) => b.type === 'stylesheet');
-  const html = sum((b) => b.type === 'document');
   console.log(
-    `budget: article, every demo loaded: JavaScript ${kb(js)} (budget 250 KB), fonts ${kb(fonts)}, CSS ${kb(css)}, HTML ${kb(html)}, everything ${kb(all)} (budget 500 KB), gzipped, ${bodies.length} files`,
+    `budget: article as first loaded: ${kb(firstLoad)} (budget 500 KB); every demo loaded: JavaScript ${kb(js)} (budget 250 KB), fonts ${kb(sum((b) => b.type === 'font'))}, ` +
+      `CSS ${kb(sum((b) => b.type === 'stylesheet'))}, HTML ${kb(sum((b) => b.type === 'document'))}, everything ${kb(all)}, gzipped, ${bodies.length} files`,
   );
+  expect(firstLoad).toBeLessThanOrEqual(500 * KB);
   expect(js).toBeLessThanOrEqual(250 * KB);
-  expect(all).toBeLessThanOrEqual(500 * KB);
-  // Before any demo came near, three.js was not among the scripts.
-  console.log(`budget: scripts at the top of the article before scrolling: ${atTop.map((u) => u.split('/').pop()).join(', ')}`);
-});
 
-test('rendering: one WebGL context for the whole article, no draw while idle, nothing drawn out of sight', async ({ page }) => {
-  test.setTimeout(240_000);
-  await page.goto('index.html');
-  await scrollThrough(page);
+  // One context for every demo, on one canvas that assistive technology does not see.
   expect(await contexts(page)).toEqual({ webgl: 0, webgl2: 1 });
+  expect(await page.locator('canvas').count()).toBe(1);
+  await expect(page.locator('canvas')).toHaveAttribute('aria-hidden', 'true');
   const panes = await page.evaluate(() => window.__quaternionExplainer!.panes());
   expect(panes.length).toBeGreaterThan(0);
 
@@ -75,9 +77,12 @@ test('rendering: one WebGL context for the whole article, no draw while idle, no
   expect(b.frames - a.frames).toBe(0);
   expect(b.drawCalls - a.drawCalls).toBe(0);
 
-  // Scroll to the rotate-vector demo: only panes on screen are drawn.
+  // Back at rotate-vector: its view is drawn (the tip of w, orange, where three.js projects it),
+  // a change draws it again, and no pane out of sight is drawn.
   await page.locator('#demo-rotate-vector [data-pane="main"]').scrollIntoViewIfNeeded();
-  await page.waitForTimeout(300);
+  await waitForPane(page, 'rotate-vector/main');
+  const tip = await projectInTest(page, 'rotate-vector/main', new Vector3(0, 0, 0.91));
+  expect(countNear(await shot(page), tip.x, tip.y, hexToRgb(LIGHT.output), 1, 45), 'orange pixels at the tip of w').toBeGreaterThanOrEqual(5);
   const c = await page.evaluate(() => window.__quaternionExplainer!.stats());
   await page.locator('#demo-rotate-vector').getByRole('slider', { name: 'Angle θ' }).evaluate((el: HTMLInputElement) => {
     el.value = '33';
@@ -98,4 +103,10 @@ test('rendering: one WebGL context for the whole article, no draw while idle, no
     if (!onScreen.includes(key)) expect(drew, `${key} is out of sight but was drawn`).toBe(0);
   }
   expect(d.drawsByPane['rotate-vector/main']! - c.drawsByPane['rotate-vector/main']!).toBeGreaterThan(0);
+
+  // axe, every demo mounted, in the light scheme and then the dark one.
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await axe(page, 'the article (light)');
+  await page.emulateMedia({ colorScheme: 'dark' });
+  await axe(page, 'the article (dark)', true);
 });

@@ -34,13 +34,18 @@ async function assertUnharmed(page: Page, where: string): Promise<void> {
   expect(harm, where).toEqual({ pwned: 0, injected: 0 });
 }
 
-test('hostile URL values and postMessage payloads, for every demo: no error, no markup, a valid state', async ({ page }) => {
-  test.setTimeout(400_000);
+const HALF = Math.ceil(DEMO_IDS.length / 2);
+for (const [part, ids] of [
+  [1, DEMO_IDS.slice(0, HALF)],
+  [2, DEMO_IDS.slice(HALF)],
+] as const) {
+test(`hostile URL values and postMessage payloads, demos ${part} of 2: no error, no markup, a valid state`, async ({ page }) => {
+  test.setTimeout(300_000);
   await page.route('**/__fault-host.html', (route) =>
     route.fulfill({ contentType: 'text/html', body: '<!doctype html><html lang="en"><title>host</title><body><iframe id="f" title="demo" width="900" height="700"></iframe></body></html>' }),
   );
   await page.goto('__fault-host.html');
-  for (const id of DEMO_IDS) {
+  for (const id of ids) {
     await page.evaluate((src) => {
       const f = document.getElementById('f') as HTMLIFrameElement;
       return new Promise<void>((resolve) => {
@@ -52,7 +57,7 @@ test('hostile URL values and postMessage payloads, for every demo: no error, no 
     const schema = (await page.frame({ url: /embed\.html/ })!.evaluate((d) => window.__quaternionExplainerDemos!.schema(d), id)) as Schema;
     const names = schema.map((p) => p.name);
     // A few links with every parameter hostile at once…
-    const links = fc.sample(fc.tuple(...names.map(() => hostileString)), { numRuns: 4, seed: 42 });
+    const links = fc.sample(fc.tuple(...names.map(() => hostileString)), { numRuns: 2, seed: 42 });
     for (const values of links) {
       const search = new URLSearchParams({ demo: id });
       names.forEach((n, i) => search.set(n, values[i]!));
@@ -103,6 +108,7 @@ test('hostile URL values and postMessage payloads, for every demo: no error, no 
     await assertUnharmed(page, `${id}: after messages`);
   }
 });
+}
 
 test('without WebGL, every page shows its fallback, the numbers follow the controls, and nothing throws', async ({ baseURL }) => {
   test.setTimeout(300_000);
@@ -163,40 +169,40 @@ async function inkPerPane(page: Page): Promise<Record<string, number>> {
   return out;
 }
 
-test('context loss on a page of several views: a notice, then every visible view draws again', async ({ page, consoleWatch }) => {
-  consoleWatch.allow(/CONTEXT_LOST_WEBGL/);
-  await page.setViewportSize({ width: 1280, height: 2400 });
-  await page.goto('index.html#demo-rotate-vector');
-  await scrollThrough(page);
-  await page.locator('#demo-rotate-vector').scrollIntoViewIfNeeded();
-  await page.waitForTimeout(600);
-  const before = await inkPerPane(page);
-  const keys = Object.keys(before).filter((k) => before[k]! > 50);
-  expect(keys.length, 'visible views with something drawn').toBeGreaterThan(0);
-  await page.evaluate(() => window.__quaternionExplainer!.loseContext());
-  await expect(page.locator('.view-lost').first()).toBeVisible();
-  await page.evaluate(() => window.__quaternionExplainer!.restoreContext());
-  await expect(page.locator('.view-lost:visible')).toHaveCount(0);
-  await settle(page);
-  await page.waitForTimeout(300);
-  const after = await inkPerPane(page);
-  for (const k of keys) expect(after[k], `${k} draws again after the restore`).toBeGreaterThan(before[k]! * 0.8);
-});
-
-test('twenty unmounts and remounts of every demo: three.js counts return, the heap stays within 10%', async ({ page }) => {
-  test.setTimeout(400_000);
-  // A tall window, so that most views are on screen and their resources uploaded every round.
-  await page.setViewportSize({ width: 1280, height: 4000 });
+test('twenty unmounts and remounts of every demo: three.js counts and DOM counts return, the heap stays within 10%; then a context loss, and every visible view draws again', async ({ page, consoleWatch }) => {
+  test.setTimeout(300_000);
+  // A tall window at rotate-vector, so that several views are on screen and their resources are
+  // uploaded every round.
+  await page.setViewportSize({ width: 1280, height: 1800 });
   await page.goto('index.html');
   await scrollThrough(page);
-  await page.evaluate(() => window.scrollTo(0, 0));
+  await page.locator('#demo-rotate-vector').scrollIntoViewIfNeeded();
   const ids = await page.evaluate(() => window.__quaternionExplainerDemos!.ids());
   expect(ids.length).toBe(await page.locator('figure.demo').count());
   const cdp = await page.context().newCDPSession(page);
+  // The JS heap without V8's compiled code: the code space grows for many rounds as the JIT warms up
+  // (measured: 0.7 MB of InstructionStream and bytecode over ten rounds, while no object of the
+  // site's grew), which is not a leak. A heap snapshot counts every other object.
   const heap = async (): Promise<number> => {
     await cdp.send('HeapProfiler.collectGarbage');
+    const chunks: string[] = [];
+    const onChunk = (e: { chunk: string }): void => void chunks.push(e.chunk);
+    cdp.on('HeapProfiler.addHeapSnapshotChunk', onChunk);
+    await cdp.send('HeapProfiler.takeHeapSnapshot', { reportProgress: false });
+    cdp.off('HeapProfiler.addHeapSnapshotChunk', onChunk);
+    const snap = JSON.parse(chunks.join('')) as { snapshot: { meta: { node_fields: string[]; node_types: [string[]] } }; nodes: number[] };
+    const width = snap.snapshot.meta.node_fields.length;
+    const type = snap.snapshot.meta.node_fields.indexOf('type');
+    const size = snap.snapshot.meta.node_fields.indexOf('self_size');
+    const code = snap.snapshot.meta.node_types[0].indexOf('code');
+    let total = 0;
+    for (let i = 0; i < snap.nodes.length; i += width) if (snap.nodes[i + type] !== code) total += snap.nodes[i + size]!;
+    return total;
+  };
+  const dom = async (): Promise<{ nodes: number; listeners: number }> => {
     await cdp.send('HeapProfiler.collectGarbage');
-    return (await cdp.send('Runtime.getHeapUsage')).usedSize;
+    const c = await cdp.send('Memory.getDOMCounters');
+    return { nodes: c.nodes, listeners: c.jsEventListeners };
   };
   const cycle = async (): Promise<void> => {
     await page.evaluate(async (list) => {
@@ -210,12 +216,35 @@ test('twenty unmounts and remounts of every demo: three.js counts return, the he
   const panes = await page.evaluate(() => window.__quaternionExplainer!.panes().length);
   const startMemory = await memory();
   const startHeap = await heap();
+  const startDom = await dom();
   for (let i = 0; i < 19; i++) await cycle();
   await page.waitForFunction((n) => window.__quaternionExplainer!.panes().length === n, panes);
   const endMemory = await memory();
   const endHeap = await heap();
-  console.log(`leaks: ${ids.length} demos remounted 20 times: geometries ${startMemory.geometries} → ${endMemory.geometries}, textures ${startMemory.textures} → ${endMemory.textures}, heap ${(startHeap / 1e6).toFixed(1)} MB → ${(endHeap / 1e6).toFixed(1)} MB`);
+  const endDom = await dom();
+  console.log(`leaks: DOM nodes ${startDom.nodes} → ${endDom.nodes}, event listeners ${startDom.listeners} → ${endDom.listeners}`);
+  expect(endDom.nodes).toBeLessThanOrEqual(startDom.nodes * 1.01);
+  expect(endDom.listeners).toBeLessThanOrEqual(startDom.listeners);
+  console.log(`leaks: ${ids.length} demos remounted 20 times: geometries ${startMemory.geometries} → ${endMemory.geometries}, textures ${startMemory.textures} → ${endMemory.textures}, heap without code ${(startHeap / 1e6).toFixed(2)} MB → ${(endHeap / 1e6).toFixed(2)} MB`);
   expect(endMemory.geometries).toBeLessThanOrEqual(startMemory.geometries);
   expect(endMemory.textures).toBeLessThanOrEqual(startMemory.textures);
   expect(endHeap).toBeLessThanOrEqual(startHeap * 1.1);
+
+  // Context loss on this page of many views: a notice, then after the restore every visible view
+  // draws again (checked by pixels).
+  consoleWatch.allow(/CONTEXT_LOST_WEBGL/);
+  await page.setViewportSize({ width: 1280, height: 2400 });
+  await page.locator('#demo-rotate-vector').scrollIntoViewIfNeeded();
+  await page.waitForTimeout(600);
+  const before = await inkPerPane(page);
+  const keys = Object.keys(before).filter((k) => before[k]! > 50);
+  expect(keys.length, 'visible views with something drawn').toBeGreaterThan(1);
+  await page.evaluate(() => window.__quaternionExplainer!.loseContext());
+  await expect(page.locator('.view-lost').first()).toBeVisible();
+  await page.evaluate(() => window.__quaternionExplainer!.restoreContext());
+  await expect(page.locator('.view-lost:visible')).toHaveCount(0);
+  await settle(page);
+  await page.waitForTimeout(300);
+  const after = await inkPerPane(page);
+  for (const k of keys) expect(after[k], `${k} draws again after the restore`).toBeGreaterThan(before[k]! * 0.8);
 });

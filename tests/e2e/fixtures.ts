@@ -1,6 +1,7 @@
 // Shared test fixtures: every page counts the WebGL contexts it creates and fails the test on any
 // console error or warning or page error (a test that provokes one on purpose lists it as allowed).
 import { readFileSync } from 'node:fs';
+import AxeBuilder from '@axe-core/playwright';
 import { test as base, expect, type Page } from '@playwright/test';
 import { Matrix4, Vector3 } from 'three';
 import { decodePng, pixel, type Image } from './png.ts';
@@ -129,4 +130,17 @@ export async function waitForQuiet(page: Page): Promise<void> {
     last = frames;
     await page.waitForTimeout(700);
   }
+}
+
+/**
+ * axe-core on the page as it is now: WCAG 2.1 A and AA and best practice, nothing found. With
+ * `coloursOnly`, only the rules that a colour scheme can change (contrast), for the second scheme
+ * of a page whose markup was already checked.
+ */
+export async function axe(page: Page, what: string, coloursOnly = false): Promise<void> {
+  // KaTeX's visual layer is aria-hidden and huge (a span a glyph); its MathML twin is checked.
+  const builder = new AxeBuilder({ page }).exclude('.katex-html');
+  const results = await (coloursOnly ? builder.withRules(['color-contrast', 'link-in-text-block']) : builder.withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'best-practice'])).analyze();
+  const found = results.violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.length} × ${v.nodes[0]?.target.join(' ')} — ${v.help}`);
+  expect(found, `axe violations on ${what}`).toEqual([]);
 }

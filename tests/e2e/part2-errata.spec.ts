@@ -49,7 +49,7 @@ test.describe('errata', () => {
         const card = page.locator(`.er-card[data-item="${item}"]`);
         await expect(card).toHaveAttribute('data-fails', 'true');
         await expect(card.locator('.er-verdict')).toContainText('The printed formula fails here');
-        expect(await card.locator('[data-role="printed"] .fbox').count()).toBe(entries.length);
+        expect(await card.locator('[data-role="printed"] .tex-boxed').count()).toBe(entries.length);
       }
       await expect(page.locator('.er-card[data-item="term3"]')).toHaveAttribute('data-fails', 'true');
       await expect(page.locator('.demo-summary')).toContainText('5 of the 5 printed formulas give a wrong result');

@@ -35,15 +35,15 @@ const CASES: { axis: [number, number, number]; angle: number; v: [number, number
 ];
 
 test.describe('rotate-vector', () => {
-  for (const c of CASES) {
-    test(`URL: axis ${c.axis} angle ${c.angle} v ${c.v}${c.op ? ' Q*vQ' : ''}`, async ({ page }) => {
+  test('URL: five axes, angles and vectors, Q*vQ among them, each drawn where three.js puts w', async ({ page }) => {
+    for (const c of CASES) {
       const q = new URLSearchParams({ demo: 'rotate-vector', axis: c.axis.join(','), angle: String(c.angle), v: c.v.join(',') });
       if (c.op) q.set('operator', c.op);
       await page.goto(`embed.html?${q.toString().replace(/%2C/g, ',')}`);
       await waitForPane(page, KEY);
-      await expectTipAt(page, expectedW(c.axis, c.angle, c.v, c.op === 'q*vq'), 'embed via URL');
-    });
-  }
+      await expectTipAt(page, expectedW(c.axis, c.angle, c.v, c.op === 'q*vq'), `embed via URL: axis ${c.axis} angle ${c.angle} v ${c.v}${c.op ? ' Q*vQ' : ''}`);
+    }
+  });
 
   test('article: the slider moves the tip, and the numbers follow', async ({ page }) => {
     await page.goto('index.html#demo-rotate-vector');
@@ -81,7 +81,7 @@ test.describe('rotate-vector', () => {
     await expectTipAt(page, new Vector3(0, 0, 1), 'preset');
   });
 
-  test('bad input in a field shows a message and keeps the last valid value', async ({ page }) => {
+  test('bad input in a field shows a message and keeps the last valid value; hostile URL values are ignored with a notice', async ({ page }) => {
     await page.goto('embed.html?demo=rotate-vector');
     await waitForPane(page, KEY);
     const field = page.getByRole('textbox', { name: 'Angle θ in degrees' });
@@ -97,9 +97,8 @@ test.describe('rotate-vector', () => {
     await axisX.fill('0');
     await expect(page.locator('[data-param="axis"] .field-error')).toContainText('zero vector');
     await expectTipAt(page, new Vector3(0, 0, 1), 'after bad input');
-  });
 
-  test('hostile URL values are ignored with a notice, never inserted as HTML', async ({ page }) => {
+    // Hostile URL values are ignored with a notice, never inserted as HTML.
     await page.goto('embed.html?demo=rotate-vector&angle=%3Cimg%20src%3Dx%20onerror%3Dalert(1)%3E&axis=0,0,0&v=1e9,0,0');
     await waitForPane(page, KEY);
     await expect(page.locator('img')).toHaveCount(0);

@@ -1,10 +1,10 @@
 // The live 4×4 matrix of eq. 1 as a table of buttons: each entry shows the term that makes it and
 // its value; choosing one shows the term with c, s and û substituted, which column it belongs to
 // (where i, j or k goes), and, for the two entries the paper misprinted, what the print would give.
-import katex from 'katex';
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import { num } from '../format.ts';
 import { h } from '../../ui/dom.ts';
+import { renderTex } from '../../ui/tex.ts';
 import type { AxisAngleMatrixOutputs, AxisAngleMatrixParams } from './index.ts';
 import { PRINTED_RULES, RULES, ruleSubstitutedTex, ruleTex, ruleValue, type EntryRule } from './terms.ts';
 
@@ -23,9 +23,6 @@ function words(rule: EntryRule): string {
   }
 }
 
-function tex(el: HTMLElement, source: string, mathml = true): void {
-  katex.render(source, el, { throwOnError: false, output: mathml ? 'htmlAndMathml' : 'html' });
-}
 
 export function createPanel(tools: PanelTools<AxisAngleMatrixParams>): DemoPanel<AxisAngleMatrixParams, AxisAngleMatrixOutputs> {
   let selected = tools.local.get<number>(CELL_KEY) ?? 0;
@@ -40,7 +37,7 @@ export function createPanel(tools: PanelTools<AxisAngleMatrixParams>): DemoPanel
       const rule = RULES[i]!;
       // The accessible name: a hidden "Row 1, column 1: <term in words> =" and then the visible value.
       const sym = rule.kind === 'const' ? null : h('span', { class: 'aam-sym', 'aria-hidden': 'true' });
-      if (sym) tex(sym, ruleTex(rule), false);
+      if (sym) renderTex(sym, ruleTex(rule));
       const said = h('span', { class: 'visually-hidden' });
       const value = h('span', { class: rule.kind === 'const' ? 'aam-val aam-val--const' : 'aam-val' });
       const misprinted = PRINTED_RULES[i] !== undefined;
@@ -100,7 +97,7 @@ export function createPanel(tools: PanelTools<AxisAngleMatrixParams>): DemoPanel
     });
     const rule = RULES[selected]!;
     where.textContent = `Row ${row + 1}, column ${col + 1}:`;
-    tex(equation, `R_{${row + 1}${col + 1}} = ${ruleTex(rule)}${rule.kind === 'const' ? '' : ` = ${ruleSubstitutedTex(rule, u, o.c, o.s)}`}`);
+    renderTex(equation, `R_{${row + 1}${col + 1}} = ${ruleTex(rule)}${rule.kind === 'const' ? '' : ` = ${ruleSubstitutedTex(rule, u, o.c, o.s)}`}`);
     if (col < 3 && row < 3) {
       const image = [o.imageI, o.imageJ, o.imageK][col]!;
       meaning.textContent = `Column ${col + 1} is where ${UNITS[col]} goes: R ${UNITS[col]} = (${image.map((x) => num(x)).join(', ')}), drawn as the arrow “R${UNITS[col]}”. This entry is its ${'xyz'[row]} component.`;
@@ -117,7 +114,7 @@ export function createPanel(tools: PanelTools<AxisAngleMatrixParams>): DemoPanel
     printed.replaceChildren();
     if (wrong) {
       const eq = h('span');
-      tex(eq, `${ruleTex(wrong)} = ${ruleSubstitutedTex(wrong, u, o.c, o.s)}`);
+      renderTex(eq, `${ruleTex(wrong)} = ${ruleSubstitutedTex(wrong, u, o.c, o.s)}`);
       const gap = Math.abs(ruleValue(wrong, u, o.c, o.s) - ruleValue(rule, u, o.c, o.s));
       printed.append(
         h('p', {}, h('span', { class: 'erratum-tag' }, 'Erratum'), ' The paper prints this entry as ', eq, '.'),

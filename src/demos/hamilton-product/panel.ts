@@ -1,11 +1,11 @@
 // PQ and QP side by side, each split into its scalar and vector parts with the numbers put in
 // (eq. 6), their difference 2 p⃗×q⃗, and, on request, all sixteen terms of eq. 5 (Table 2).
-import katex from 'katex';
 import type { Quat, Vec3 } from '../../math/index.ts';
 import { multiply } from '../../math/index.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import { num, texNum, texQuat, texVec } from '../format.ts';
-import { h } from '../../ui/dom.ts';
+import { h, keyboardScrollable } from '../../ui/dom.ts';
+import { renderTex } from '../../ui/tex.ts';
 import type { HamiltonProductOutputs, HamiltonProductParams } from './index.ts';
 
 const UNITS = ['', 'i', 'j', 'k'];
@@ -21,9 +21,6 @@ function paren(x: number): string {
   return t.startsWith('-') ? `(${t})` : t;
 }
 
-function tex(el: HTMLElement, source: string): void {
-  katex.render(source, el, { throwOnError: false, output: 'htmlAndMathml', displayMode: false });
-}
 
 interface Side {
   element: HTMLElement;
@@ -34,11 +31,11 @@ interface Side {
 function side(x: 'p' | 'q', y: 'p' | 'q'): Side {
   const X = x.toUpperCase();
   const Y = y.toUpperCase();
-  const formula = h('div', { class: 'hp-line' });
-  tex(formula, `${X}${Y} = ${x}_0${y}_0 - \\vec ${x}\\cdot\\vec ${y} + ${x}_0\\vec ${y} + ${y}_0\\vec ${x} + \\vec ${x}\\times\\vec ${y}`);
-  const scalar = h('div', { class: 'hp-line' });
-  const vector = h('div', { class: 'hp-line' });
-  const result = h('div', { class: 'hp-line hp-result' });
+  const formula = keyboardScrollable(h('div', { class: 'hp-line' }));
+  renderTex(formula, `${X}${Y} = ${x}_0${y}_0 - \\vec ${x}\\cdot\\vec ${y} + ${x}_0\\vec ${y} + ${y}_0\\vec ${x} + \\vec ${x}\\times\\vec ${y}`);
+  const scalar = keyboardScrollable(h('div', { class: 'hp-line' }));
+  const vector = keyboardScrollable(h('div', { class: 'hp-line' }));
+  const result = keyboardScrollable(h('div', { class: 'hp-line hp-result' }));
   const element = h(
     'section',
     { class: 'hp-side', 'aria-label': `The product ${X}${Y}` },
@@ -53,12 +50,12 @@ function side(x: 'p' | 'q', y: 'p' | 'q'): Side {
   return {
     element,
     update(a0, av, b0, bv, dot, crossAB, r) {
-      tex(scalar, `${x}_0${y}_0 - \\vec ${x}\\cdot\\vec ${y} = ${paren(a0)} \\cdot ${paren(b0)} - ${paren(dot)} = ${texNum(r[0])}`);
-      tex(
+      renderTex(scalar, `${x}_0${y}_0 - \\vec ${x}\\cdot\\vec ${y} = ${paren(a0)} \\cdot ${paren(b0)} - ${paren(dot)} = ${texNum(r[0])}`);
+      renderTex(
         vector,
         `${x}_0\\vec ${y} + ${y}_0\\vec ${x} + \\vec ${x}\\times\\vec ${y} = ${paren(a0)}\\,${texVec(bv)} + ${paren(b0)}\\,${texVec(av)} + ${texVec(crossAB)} = ${texVec([r[1], r[2], r[3]])}`,
       );
-      tex(result, `${X}${Y} = ${texQuat(r)}`);
+      renderTex(result, `${X}${Y} = ${texQuat(r)}`);
     },
   };
 }
@@ -119,7 +116,7 @@ function sixteen(): { element: HTMLElement; update(p: Quat, q: Quat): void } {
 export function createPanel(_tools: PanelTools<HamiltonProductParams>): DemoPanel<HamiltonProductParams, HamiltonProductOutputs> {
   const pq = side('p', 'q');
   const qp = side('q', 'p');
-  const difference = h('div', { class: 'hp-line hp-difference' });
+  const difference = keyboardScrollable(h('div', { class: 'hp-line hp-difference' }));
   const note = h('p', { class: 'hp-note' });
   const terms = sixteen();
   const element = h(
@@ -135,7 +132,7 @@ export function createPanel(_tools: PanelTools<HamiltonProductParams>): DemoPane
     update(p, o) {
       pq.update(p.p[0], o.pv, p.q[0], o.qv, o.dot, o.pxq, o.pq);
       qp.update(p.q[0], o.qv, p.p[0], o.pv, o.dot, o.qxp, o.qp);
-      tex(
+      renderTex(
         difference,
         `PQ - QP = \\vec p\\times\\vec q - \\vec q\\times\\vec p = 2\\,\\vec p\\times\\vec q = 2\\,${texVec(o.pxq)} = ${texQuat(o.difference)}`,
       );

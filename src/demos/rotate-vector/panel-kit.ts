@@ -1,9 +1,9 @@
 // Small pieces for the derivation panels of part 2 (rotate-vector, why-sandwich, matrix-form,
 // errata): a TeX slot that typesets only when its text changes, and a list of derivation steps
-// whose lines are TeX. DOM is built with h(); KaTeX writes the typeset nodes.
-import katex from 'katex';
+// whose lines are TeX. DOM is built with h(); ui/tex.ts writes the typeset MathML.
 import './panel-kit.css';
 import { h, keyboardScrollable } from '../../ui/dom.ts';
+import { renderTex } from '../../ui/tex.ts';
 
 export interface TexSlot {
   readonly element: HTMLElement;
@@ -20,7 +20,7 @@ export function texSlot(display = false, className = ''): TexSlot {
     set(tex) {
       if (tex === last) return;
       last = tex;
-      katex.render(tex, element, { displayMode: display, throwOnError: false, output: 'htmlAndMathml' });
+      renderTex(element, tex, display);
     },
   };
 }

@@ -1,0 +1,369 @@
+// Live equations: the small part of TeX that the demos' readouts write, turned into MathML, which
+// the browser lays out itself. The article's fixed equations are typeset with KaTeX at build time;
+// the live ones change with every slider move, and a converter for this subset is a few kilobytes
+// where KaTeX is 78 KB of script.
+//
+// parseTex() is pure (a tree of plain objects, testable without a DOM); renderTex() builds the
+// elements with createElementNS, never from markup. The TeX source is kept in an <annotation>, as
+// KaTeX does, for copying and for tests. Anything outside the subset is shown as an <merror> and
+// listed in `errors`, so a unit test over every demo's readouts proves the subset is enough.
+
+export interface MathNode {
+  readonly tag: string;
+  readonly attrs?: Readonly<Record<string, string>>;
+  readonly children: readonly (MathNode | string)[];
+}
+
+export interface ParsedTex {
+  readonly root: MathNode;
+  readonly errors: readonly string[];
+}
+
+const el = (tag: string, children: (MathNode | string)[], attrs?: Record<string, string>): MathNode =>
+  attrs ? { tag, attrs, children } : { tag, children };
+
+const GREEK: Record<string, string> = {
+  alpha: 'α', beta: 'β', gamma: 'γ', delta: 'δ', epsilon: 'ϵ', varepsilon: 'ε', zeta: 'ζ', eta: 'η',
+  theta: 'θ', vartheta: 'ϑ', iota: 'ι', kappa: 'κ', lambda: 'λ', mu: 'μ', nu: 'ν', xi: 'ξ', pi: 'π',
+  rho: 'ρ', sigma: 'σ', tau: 'τ', upsilon: 'υ', phi: 'ϕ', varphi: 'φ', chi: 'χ', psi: 'ψ', omega: 'ω',
+  Gamma: 'Γ', Delta: 'Δ', Theta: 'Θ', Lambda: 'Λ', Xi: 'Ξ', Pi: 'Π', Sigma: 'Σ', Phi: 'Φ', Psi: 'Ψ', Omega: 'Ω',
+};
+
+const OPERATORS: Record<string, string> = {
+  cdot: '⋅', times: '×', pm: '±', mp: '∓', ne: '≠', neq: '≠', ge: '≥', geq: '≥', le: '≤', leq: '≤',
+  to: '→', mapsto: '↦', longmapsto: '⟼', rightarrow: '→', longrightarrow: '⟶', leftarrow: '←',
+  Rightarrow: '⇒', Leftrightarrow: '⇔', approx: '≈', equiv: '≡', circ: '∘', in: '∈', lvert: '|',
+  rvert: '|', vert: '|', lVert: '‖', rVert: '‖', '{': '{', '}': '}', langle: '⟨', rangle: '⟩',
+  dots: '…', ldots: '…', cdots: '⋯', infty: '∞', partial: '∂', perp: '⊥', '|': '‖',
+};
+
+const FUNCTIONS = new Set(['sin', 'cos', 'tan', 'max', 'min', 'det', 'arccos', 'arcsin', 'arctan', 'exp', 'log', 'ln', 'sgn']);
+
+const SPACES: Record<string, string> = { ',': '0.1667em', ':': '0.2222em', ';': '0.2778em', ' ': '0.3333em', quad: '1em', qquad: '2em', '!': '-0.1667em' };
+
+const FONTS: Record<string, string> = { mathsf: 'tex-sf', mathit: 'tex-it', mathrm: 'tex-rm', mathbf: 'tex-bf', texttt: 'tex-tt', mathbb: 'tex-bb' };
+
+/** The matrix environments, with their fences drawn by CSS (no font needs a MATH table). */
+const MATRICES: Record<string, string> = { matrix: 'tex-matrix', pmatrix: 'tex-pmatrix', bmatrix: 'tex-bmatrix', vmatrix: 'tex-vmatrix' };
+
+type Token = { kind: 'cmd' | 'char' | 'num' | 'space'; value: string };
+
+function tokenize(tex: string): Token[] {
+  const tokens: Token[] = [];
+  let i = 0;
+  while (i < tex.length) {
+    const c = tex[i]!;
+    if (c === '\\') {
+      const m = /^[a-zA-Z]+/.exec(tex.slice(i + 1));
+      const name = m ? m[0] : (tex[i + 1] ?? '');
+      tokens.push({ kind: 'cmd', value: name });
+      i += 1 + Math.max(name.length, 1);
+    } else if (/\s/.test(c)) {
+      tokens.push({ kind: 'space', value: ' ' });
+      i += /^\s+/.exec(tex.slice(i))![0].length;
+    } else if (/[0-9.]/.test(c)) {
+      const m = /^(\d+\.?\d*|\.\d+)/.exec(tex.slice(i));
+      const value = m ? m[0] : c;
+      tokens.push({ kind: m ? 'num' : 'char', value });
+      i += value.length;
+    } else {
+      tokens.push({ kind: 'char', value: c });
+      i += 1;
+    }
+  }
+  return tokens;
+}
+
+class Parser {
+  private pos = 0;
+  readonly errors: string[] = [];
+  constructor(private readonly tokens: Token[]) {}
+
+  private peek(skipSpace = true): Token | undefined {
+    if (skipSpace) while (this.tokens[this.pos]?.kind === 'space') this.pos++;
+    return this.tokens[this.pos];
+  }
+
+  private next(): Token | undefined {
+    const t = this.peek();
+    if (t) this.pos++;
+    return t;
+  }
+
+  private isEnd(t: Token | undefined, stops: readonly string[]): boolean {
+    if (!t) return true;
+    if (t.kind === 'char' && (t.value === '}' || stops.includes(t.value))) return true;
+    return t.kind === 'cmd' && (stops.includes(`\\${t.value}`) || t.value === 'end' || t.value === 'right');
+  }
+
+  /** A run of atoms up to a closing brace, the end, or one of `stops` ('&', '\\\\'). */
+  list(stops: readonly string[] = []): MathNode[] {
+    const out: MathNode[] = [];
+    for (let t = this.peek(); t && !this.isEnd(t, stops); t = this.peek()) {
+      out.push(t.kind === 'char' && (t.value === '-' || t.value === '+') && isUnaryPosition(out) ? this.sign() : this.atom());
+    }
+    return out;
+  }
+
+  /** A sign at the start or after an operator: part of its number (−0.5), or a prefix (−k). */
+  private sign(): MathNode {
+    const symbol = this.next()!.value === '-' ? '−' : '+';
+    const t = this.peek();
+    if (t?.kind === 'num') {
+      this.next();
+      return el('mn', [symbol + t.value]);
+    }
+    return el('mo', [symbol], { form: 'prefix' });
+  }
+
+  /** The whole input: stray closing braces, \\end or \\right are noted and skipped. */
+  document(): MathNode[] {
+    const out = this.list();
+    while (this.peek()) {
+      const t = this.next()!;
+      this.errors.push(`unexpected ${t.kind === 'cmd' ? '\\' : ''}${t.value}`);
+      out.push(...this.list());
+    }
+    return out;
+  }
+
+  /** A {group} or a single token, as one node (the argument of \frac, ^, \vec …). */
+  argument(): MathNode {
+    const t = this.peek();
+    if (t?.kind === 'char' && t.value === '{') {
+      this.next();
+      const inner = this.list();
+      this.expect('}');
+      return row(inner);
+    }
+    if (!t || this.isEnd(t, [])) {
+      this.errors.push('missing argument');
+      return el('mrow', []);
+    }
+    return this.primary();
+  }
+
+  /** The raw text of a {group}, for \text and \operatorname (or of one token, as in \mathsf T). */
+  private rawGroup(): string {
+    const t = this.peek();
+    if (!(t?.kind === 'char' && t.value === '{')) {
+      if (t && !this.isEnd(t, [])) {
+        this.pos++;
+        return t.value;
+      }
+      this.errors.push('expected {');
+      return '';
+    }
+    this.pos++;
+    let depth = 1;
+    let text = '';
+    while (this.pos < this.tokens.length) {
+      const u = this.tokens[this.pos++]!;
+      if (u.kind === 'char' && u.value === '{') depth++;
+      if (u.kind === 'char' && u.value === '}' && --depth === 0) return text;
+      text += u.kind === 'cmd' ? (u.value.length === 1 ? u.value : `\\${u.value}`) : u.value;
+    }
+    this.errors.push('unclosed {');
+    return text;
+  }
+
+  private expect(value: string): void {
+    const t = this.next();
+    if (!(t && t.value === value)) this.errors.push(`expected ${value}`);
+  }
+
+  private atom(): MathNode {
+    let base = this.primary();
+    let sub: MathNode | undefined;
+    let sup: MathNode | undefined;
+    for (;;) {
+      const t = this.peek();
+      if (t?.kind === 'char' && t.value === '^' && !sup) {
+        this.next();
+        sup = this.argument();
+      } else if (t?.kind === 'char' && t.value === '_' && !sub) {
+        this.next();
+        sub = this.argument();
+      } else if (t?.kind === 'char' && t.value === "'") {
+        this.next();
+        sup = sup ? row([sup, mo('′')]) : mo('′');
+      } else break;
+    }
+    if (sub && sup) base = el('msubsup', [base, sub, sup]);
+    else if (sub) base = el('msub', [base, sub]);
+    else if (sup) base = el('msup', [base, sup]);
+    return base;
+  }
+
+  private primary(): MathNode {
+    const t = this.next()!;
+    if (t.kind === 'num') return el('mn', [t.value]);
+    if (t.kind === 'char') {
+      if (t.value === '{') {
+        const inner = this.list();
+        this.expect('}');
+        return row(inner);
+      }
+      if (/[a-zA-Z]/.test(t.value)) return mi(t.value);
+      if (t.value === '-') return mo('−');
+      if (t.value === '~') return space('0.3333em');
+      if (t.value === '&' || t.value === '}') {
+        this.errors.push(`unexpected ${t.value}`);
+        return el('merror', [el('mtext', [t.value])]);
+      }
+      return mo(t.value);
+    }
+    return this.command(t.value);
+  }
+
+  private command(name: string): MathNode {
+    if (name in GREEK) return /[A-Z]/.test(name[0]!) ? el('mi', [GREEK[name]!], { mathvariant: 'normal' }) : mi(GREEK[name]!);
+    if (name in OPERATORS) return mo(OPERATORS[name]!);
+    if (name in SPACES) return space(SPACES[name]!);
+    if (name === '\\') return el('mspace', [], { linebreak: 'newline' });
+    if (name === '_' || name === '#' || name === '%' || name === '&' || name === '$') return mo(name);
+    if (FUNCTIONS.has(name)) return fn(name);
+    if (name === 'operatorname') return fn(this.rawGroup());
+    if (name === 'text') return el('mtext', [this.rawGroup()]);
+    if (name in FONTS) {
+      const cls = FONTS[name]!;
+      const text = this.rawGroup();
+      return name === 'texttt' ? el('mtext', [text], { class: cls }) : el('mi', [text], { mathvariant: 'normal', class: cls });
+    }
+    if (name === 'frac' || name === 'tfrac' || name === 'dfrac') {
+      const frac = el('mfrac', [this.argument(), this.argument()]);
+      return name === 'frac' ? frac : el('mstyle', [frac], { displaystyle: String(name === 'dfrac'), scriptlevel: name === 'dfrac' ? '0' : '1' });
+    }
+    if (name === 'sqrt') return el('msqrt', [this.argument()]);
+    if (name === 'vec') return el('mover', [this.argument(), el('mo', ['→'], { stretchy: 'false', class: 'tex-vec' })], { accent: 'true' });
+    if (name === 'hat') return el('mover', [this.argument(), el('mo', ['^'], { stretchy: 'false', class: 'tex-hat' })], { accent: 'true' });
+    if (name === 'bar' || name === 'overline') return el('mover', [this.argument(), el('mo', ['‾'], { stretchy: 'true' })], { accent: 'true' });
+    if (name === 'boxed') return el('mrow', [this.argument()], { class: 'tex-boxed' });
+    if (name === 'left') return this.fenced();
+    if (name === 'big' || name === 'Big' || name === 'bigl' || name === 'bigr') {
+      const f = this.next();
+      return el('mo', [delimiter(f)], { minsize: '1.2em', maxsize: '1.2em', stretchy: 'true' });
+    }
+    if (name === 'begin') return this.environment();
+    this.errors.push(`unknown command \\${name}`);
+    return el('merror', [el('mtext', [`\\${name}`])]);
+  }
+
+  private fenced(): MathNode {
+    const open = delimiter(this.next());
+    const inner = this.list();
+    const t = this.next();
+    if (!(t?.kind === 'cmd' && t.value === 'right')) this.errors.push('\\left without \\right');
+    const close = t?.kind === 'cmd' && t.value === 'right' ? delimiter(this.next()) : '';
+    const parts: MathNode[] = [];
+    if (open) parts.push(el('mo', [open], { fence: 'true' }));
+    parts.push(...inner);
+    if (close) parts.push(el('mo', [close], { fence: 'true' }));
+    return el('mrow', parts);
+  }
+
+  private environment(): MathNode {
+    const name = this.rawGroup();
+    const rows: MathNode[][] = [];
+    for (;;) {
+      const cells: MathNode[] = [];
+      for (;;) {
+        cells.push(row(this.list(['&', '\\\\'])));
+        const t = this.peek();
+        if (t?.kind === 'char' && t.value === '&') {
+          this.next();
+          continue;
+        }
+        break;
+      }
+      rows.push(cells);
+      const t = this.next();
+      if (t?.kind === 'cmd' && t.value === '\\') continue;
+      if (!(t?.kind === 'cmd' && t.value === 'end')) this.errors.push(`\\begin{${name}} without \\end`);
+      else if (this.rawGroup() !== name) this.errors.push(`\\begin{${name}} ended by another environment`);
+      break;
+    }
+    const aligned = name === 'aligned' || name === 'align*';
+    if (!aligned && !(name in MATRICES)) this.errors.push(`unknown environment ${name}`);
+    const table = el(
+      'mtable',
+      rows.map((cells) =>
+        el(
+          'mtr',
+          cells.map((c, i) => el('mtd', [c], aligned ? { class: i % 2 === 0 ? 'tex-right' : 'tex-left' } : undefined)),
+        ),
+      ),
+      aligned ? { class: 'tex-aligned', displaystyle: 'true' } : undefined,
+    );
+    return aligned ? table : el('mrow', [table], { class: MATRICES[name] ?? 'tex-matrix' });
+  }
+}
+
+const CLOSING = new Set([')', ']', '|', '}', '⟩', '‖', '′']);
+
+/** True when a + or − would be a sign, not a binary operator: nothing before it but spaces or an operator. */
+function isUnaryPosition(before: readonly MathNode[]): boolean {
+  for (let i = before.length - 1; i >= 0; i--) {
+    const n = before[i]!;
+    if (n.tag === 'mspace') continue;
+    return n.tag === 'mo' && !CLOSING.has(n.children[0] as string);
+  }
+  return true;
+}
+
+function row(children: MathNode[]): MathNode {
+  return children.length === 1 ? children[0]! : el('mrow', children);
+}
+
+function mi(text: string): MathNode {
+  return el('mi', [text]);
+}
+
+function mo(text: string): MathNode {
+  return el('mo', [text]);
+}
+
+function fn(name: string): MathNode {
+  return el('mrow', [el('mi', [name], { mathvariant: 'normal' }), el('mo', ['\u2061'])]);
+}
+
+function space(width: string): MathNode {
+  return el('mspace', [], { width });
+}
+
+function delimiter(t: Token | undefined): string {
+  if (!t) return '';
+  if (t.kind === 'cmd') return OPERATORS[t.value] ?? '';
+  return t.value === '.' ? '' : t.value;
+}
+
+/** TeX (the subset above) → a MathML tree. `display` lays it out as a block. */
+export function parseTex(tex: string, display = false): ParsedTex {
+  const parser = new Parser(tokenize(tex));
+  const body = parser.document();
+  const root = el(
+    'math',
+    [el('semantics', [el('mrow', body), el('annotation', [tex], { encoding: 'application/x-tex' })])],
+    display ? { class: 'tex', display: 'block' } : { class: 'tex' },
+  );
+  return { root, errors: parser.errors };
+}
+
+const MATHML = 'http://www.w3.org/1998/Math/MathML';
+
+function build(node: MathNode | string): Node {
+  if (typeof node === 'string') return document.createTextNode(node);
+  const element = document.createElementNS(MATHML, node.tag);
+  for (const [k, v] of Object.entries(node.attrs ?? {})) element.setAttribute(k, v);
+  for (const child of node.children) element.append(build(child));
+  return element;
+}
+
+/** Typesets `tex` into `target`, replacing what was there. */
+export function renderTex(target: Element, tex: string, display = false): void {
+  const { root, errors } = parseTex(tex, display);
+  // A demo wrote TeX outside the subset: a bug, said once on the console (which every browser test
+  // watches), and shown in place as an <merror>.
+  if (errors.length) console.warn(`tex: ${errors.join('; ')} in ${JSON.stringify(tex)}`);
+  target.replaceChildren(build(root));
+}

@@ -1,0 +1,119 @@
+// The live-equation typesetter (src/ui/tex.ts): the MathML it builds for each construct, its
+// errors for TeX outside the subset, and proof that the subset covers what every demo writes, over
+// the defaults, the presets and random valid parameters.
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import type { AnyDemo } from '../../src/demos/contract.ts';
+import { loadAllDemos } from '../../src/demos/registry.ts';
+import { defaults, type ParamSpec, type ParamValue } from '../../src/params/schema.ts';
+import { parseTex, type MathNode } from '../../src/ui/tex.ts';
+
+/** A compact text form of a tree: tag(children), text in quotes, attributes in brackets. */
+function show(node: MathNode | string): string {
+  if (typeof node === 'string') return JSON.stringify(node);
+  const attrs = node.attrs ? `[${Object.entries(node.attrs).map(([k, v]) => `${k}=${v}`).join(' ')}]` : '';
+  return `${node.tag}${attrs}(${node.children.map(show).join(' ')})`;
+}
+
+/** The tree inside <math><semantics><mrow>…, without the annotation. */
+function body(tex: string): string {
+  const { root, errors } = parseTex(tex);
+  expect(errors).toEqual([]);
+  const semantics = root.children[0] as MathNode;
+  const inner = semantics.children[0] as MathNode;
+  return inner.children.map(show).join(' ');
+}
+
+describe('tex → MathML', () => {
+  it('letters, numbers and operators; a minus sign is a true minus', () => {
+    expect(body('q_0 = -0.707 + 2x')).toBe('msub(mi("q") mn("0")) mo("=") mn("−0.707") mo("+") mn("2") mi("x")');
+    // A sign after an operator or an open bracket is part of the number, or a prefix; else binary.
+    expect(body('(-1, -k) - 2')).toBe('mo("(") mn("−1") mo(",") mo[form=prefix]("−") mi("k") mo(")") mo("−") mn("2")');
+  });
+
+  it('sub- and superscripts in either order, groups as one argument, primes', () => {
+    expect(body('x_1^2')).toBe('msubsup(mi("x") mn("1") mn("2"))');
+    expect(body('x^{2}_{ab}')).toBe('msubsup(mi("x") mrow(mi("a") mi("b")) mn("2"))');
+    expect(body("v'")).toBe('msup(mi("v") mo("′"))');
+    expect(body('Q^{-1}')).toBe('msup(mi("Q") mn("−1"))');
+  });
+
+  it('fractions, roots, accents, functions and text', () => {
+    expect(body('\\frac{a}{b}')).toBe('mfrac(mi("a") mi("b"))');
+    expect(body('\\tfrac{\\theta}{2}')).toBe('mstyle[displaystyle=false scriptlevel=1](mfrac(mi("θ") mn("2")))');
+    expect(body('\\sqrt{2}')).toBe('msqrt(mn("2"))');
+    expect(body('\\vec v')).toBe('mover[accent=true](mi("v") mo[stretchy=false class=tex-vec]("→"))');
+    expect(body('\\hat u')).toBe('mover[accent=true](mi("u") mo[stretchy=false class=tex-hat]("^"))');
+    expect(body('\\cos\\theta')).toBe('mrow(mi[mathvariant=normal]("cos") mo("\u2061")) mi("θ")');
+    expect(body('\\text{not a vector}')).toBe('mtext("not a vector")');
+    expect(body('\\Omega\\,\\omega')).toBe('mi[mathvariant=normal]("Ω") mspace[width=0.1667em]() mi("ω")');
+    expect(body('a \\ne b')).toBe('mi("a") mo("≠") mi("b")');
+  });
+
+  it('matrices have their fences drawn by CSS; aligned lines alternate right and left', () => {
+    expect(body('\\begin{bmatrix} 1 & 0 \\\\ 0 & 1 \\end{bmatrix}')).toBe(
+      'mrow[class=tex-bmatrix](mtable(mtr(mtd(mn("1")) mtd(mn("0"))) mtr(mtd(mn("0")) mtd(mn("1")))))',
+    );
+    expect(body('\\begin{aligned} a &= b \\\\ &= c \\end{aligned}')).toBe(
+      'mtable[class=tex-aligned displaystyle=true](mtr(mtd[class=tex-right](mi("a")) mtd[class=tex-left](mrow(mo("=") mi("b")))) mtr(mtd[class=tex-right](mrow()) mtd[class=tex-left](mrow(mo("=") mi("c")))))',
+    );
+    expect(body('\\left\\lvert x \\right\\rvert')).toBe('mrow(mo[fence=true]("|") mi("x") mo[fence=true]("|"))');
+  });
+
+  it('keeps the TeX source in an annotation, and displays as a block on request', () => {
+    const { root } = parseTex('x', true);
+    expect(root.attrs).toEqual({ class: 'tex', display: 'block' });
+    expect(show(root)).toBe('math[class=tex display=block](semantics(mrow(mi("x")) annotation[encoding=application/x-tex]("x")))');
+  });
+
+  it('reports TeX outside the subset, and unbalanced input, without throwing', () => {
+    expect(parseTex('\\foo x').errors).toEqual(['unknown command \\foo']);
+    expect(parseTex('\\begin{cases} a \\end{cases}').errors).toEqual(['unknown environment cases']);
+    expect(parseTex('{a').errors).toEqual(['expected }']);
+    expect(parseTex('a}b').errors).toEqual(['unexpected }']);
+    expect(parseTex('\\frac{a}').errors).toEqual(['missing argument']);
+    expect(parseTex('\\begin{bmatrix} 1 \\end{pmatrix}').errors).toEqual(['\\begin{bmatrix} ended by another environment']);
+    // Markup in the input stays text.
+    expect(show(parseTex('\\text{<img src=x onerror=alert(1)>}').root)).toContain('mtext("<img src=x onerror=alert(1)>")');
+  });
+});
+
+/** A random valid value for one parameter. */
+function arbitrary(spec: ParamSpec): fc.Arbitrary<ParamValue> {
+  const real = (min: number, max: number) => fc.double({ min, max, noNaN: true, noDefaultInfinity: true });
+  switch (spec.kind) {
+    case 'number':
+    case 'angle':
+      return real(spec.min, spec.max);
+    case 'axis':
+      return fc.tuple(real(-5, 5), real(-5, 5), real(-5, 5)).filter((v) => Math.hypot(...v) > 1e-3);
+    case 'vector':
+      return fc.tuple(real(spec.min, spec.max), real(spec.min, spec.max), real(spec.min, spec.max));
+    case 'quaternion':
+      return fc.tuple(real(spec.min, spec.max), real(spec.min, spec.max), real(spec.min, spec.max), real(spec.min, spec.max));
+    case 'choice':
+      return fc.constantFrom(...spec.options.map((o) => o.value));
+    case 'toggle':
+      return fc.boolean();
+  }
+}
+
+function texErrors(demo: AnyDemo, params: Record<string, ParamValue>): string[] {
+  const out = demo.compute(params as never);
+  return demo
+    .readouts(params as never, out)
+    .flatMap((r) => ('tex' in r ? parseTex(r.tex).errors.map((e) => `${e} in ${r.tex}`) : []));
+}
+
+describe('every demo’s live equations are inside the subset', async () => {
+  const demos = await loadAllDemos();
+  for (const demo of demos) {
+    it(demo.id, () => {
+      const base = defaults(demo.params) as Record<string, ParamValue>;
+      expect(texErrors(demo, base)).toEqual([]);
+      for (const preset of demo.presets ?? []) expect(texErrors(demo, { ...base, ...preset.params } as Record<string, ParamValue>)).toEqual([]);
+      const record = fc.record(Object.fromEntries(demo.params.map((s) => [s.name, arbitrary(s)])));
+      fc.assert(fc.property(record, (p) => texErrors(demo, p as unknown as Record<string, ParamValue>).length === 0), { numRuns: 150 });
+    });
+  }
+});
