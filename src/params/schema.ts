@@ -39,6 +39,8 @@ export interface QuaternionSpec<N extends string = string> extends BaseSpec<N, '
   readonly min: number;
   readonly max: number;
   readonly step: number;
+  /** The rows' names, scalar first; q₀ … q₃ unless given (p₀ … p₃ for a quaternion P). */
+  readonly componentLabels?: readonly [string, string, string, string];
 }
 export interface ChoiceSpec<N extends string = string, T extends string = string> extends BaseSpec<N, 'choice', T> {
   readonly options: readonly { readonly value: T; readonly label: string }[];

@@ -176,7 +176,7 @@ function componentsControl(
   const count = spec.kind === 'quaternion' ? 4 : 3;
   const names =
     spec.kind === 'quaternion'
-      ? ['q₀', 'q₁', 'q₂', 'q₃']
+      ? [...(spec.componentLabels ?? ['q₀', 'q₁', 'q₂', 'q₃'])]
       : spec.kind === 'vector' && spec.componentLabels
         ? [...spec.componentLabels]
         : ['x', 'y', 'z'];
@@ -253,7 +253,7 @@ function componentsControl(
         const u = normalize3(current as unknown as Vec3);
         note.textContent = `Unit axis û = (${u.map((x) => fieldText(x)).join(', ')})`;
       } else if (note) {
-        note.textContent = `|q| = ${fieldText(Math.hypot(...current))}${count === 4 && Math.abs(Math.hypot(...current) - 1) < 1e-9 ? ' (a unit quaternion)' : ''}`;
+        note.textContent = `|${names[0]!.replace('₀', '')}| = ${fieldText(Math.hypot(...current))}${count === 4 && Math.abs(Math.hypot(...current) - 1) < 1e-9 ? ' (a unit quaternion)' : ''}`;
       }
     },
   };

@@ -5,7 +5,7 @@ import fc from 'fast-check';
 import { CHROMIUM_FLAGS, findChromium } from '../../scripts/browser.mjs';
 import { isValid, type Schema } from '../../src/params/schema.ts';
 import { decodePng } from './png.ts';
-import { DEMO_IDS, expect, scrollThrough, settle, test } from './fixtures.ts';
+import { DEMO_IDS, expect, scrollThrough, settle, test, waitForQuiet } from './fixtures.ts';
 
 const PREFIX = 'quaternion-explainer:';
 
@@ -171,12 +171,10 @@ async function inkPerPane(page: Page): Promise<Record<string, number>> {
 
 test('twenty unmounts and remounts of every demo: three.js counts and DOM counts return, the heap stays within 10%; then a context loss, and every visible view draws again', async ({ page, consoleWatch }) => {
   test.setTimeout(300_000);
-  // A tall window at rotate-vector, so that several views are on screen and their resources are
-  // uploaded every round.
-  await page.setViewportSize({ width: 1280, height: 1800 });
+  // At composition, so that its two views are on screen and their resources uploaded every round.
   await page.goto('index.html');
   await scrollThrough(page);
-  await page.locator('#demo-rotate-vector').scrollIntoViewIfNeeded();
+  await page.locator('#demo-composition [data-pane="pq"]').scrollIntoViewIfNeeded();
   const ids = await page.evaluate(() => window.__quaternionExplainerDemos!.ids());
   expect(ids.length).toBe(await page.locator('figure.demo').count());
   const cdp = await page.context().newCDPSession(page);
@@ -211,7 +209,11 @@ test('twenty unmounts and remounts of every demo: three.js counts and DOM counts
     await page.waitForFunction((n) => (window.__quaternionExplainer?.panes().length ?? 0) >= n, await page.evaluate(() => window.__quaternionExplainer!.panes().length));
     await page.waitForTimeout(150);
   };
-  const memory = () => page.evaluate(() => window.__quaternionExplainer!.stats().memory);
+  // Counted once the remounted views have drawn (and so uploaded their resources) again.
+  const memory = async (): Promise<{ geometries: number; textures: number }> => {
+    await waitForQuiet(page);
+    return page.evaluate(() => window.__quaternionExplainer!.stats().memory);
+  };
   await cycle();
   const panes = await page.evaluate(() => window.__quaternionExplainer!.panes().length);
   const startMemory = await memory();
@@ -220,6 +222,7 @@ test('twenty unmounts and remounts of every demo: three.js counts and DOM counts
   for (let i = 0; i < 19; i++) await cycle();
   await page.waitForFunction((n) => window.__quaternionExplainer!.panes().length === n, panes);
   const endMemory = await memory();
+  expect(endMemory.geometries, 'the views on screen drew, and uploaded their geometries').toBeGreaterThan(1);
   const endHeap = await heap();
   const endDom = await dom();
   console.log(`leaks: DOM nodes ${startDom.nodes} → ${endDom.nodes}, event listeners ${startDom.listeners} → ${endDom.listeners}`);
@@ -230,11 +233,10 @@ test('twenty unmounts and remounts of every demo: three.js counts and DOM counts
   expect(endMemory.textures).toBeLessThanOrEqual(startMemory.textures);
   expect(endHeap).toBeLessThanOrEqual(startHeap * 1.1);
 
-  // Context loss on this page of many views: a notice, then after the restore every visible view
-  // draws again (checked by pixels).
+  // Context loss on this page of many views, with the two views of composition on screen: a notice,
+  // then after the restore every visible view draws again (checked by pixels).
   consoleWatch.allow(/CONTEXT_LOST_WEBGL/);
-  await page.setViewportSize({ width: 1280, height: 2400 });
-  await page.locator('#demo-rotate-vector').scrollIntoViewIfNeeded();
+  await page.locator('#demo-composition [data-pane="pq"]').scrollIntoViewIfNeeded();
   await page.waitForTimeout(600);
   const before = await inkPerPane(page);
   const keys = Object.keys(before).filter((k) => before[k]! > 50);

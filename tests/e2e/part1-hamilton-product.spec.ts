@@ -50,7 +50,7 @@ test.describe('hamilton-product', () => {
     const figure = page.locator('#demo-hamilton-product');
     await waitForPane(page, KEY);
     // P = 1 + 2i − j (default), change to P = 1 + 2i − j + 3k and Q to 0.5 + i + j + k.
-    await figure.getByRole('textbox', { name: 'P = p₀ + p₁i + p₂j + p₃k, q₃' }).fill('3');
+    await figure.getByRole('textbox', { name: 'P = p₀ + p₁i + p₂j + p₃k, p₃' }).fill('3');
     await figure.getByRole('textbox', { name: 'Q = q₀ + q₁i + q₂j + q₃k, q₀' }).fill('0.5');
     await settle(page);
     const P = new Quaternion(2, -1, 3, 1);

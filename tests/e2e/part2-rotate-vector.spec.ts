@@ -52,7 +52,7 @@ test.describe('rotate-vector, part 2', () => {
     // Q* v Q (the real radio button): the last line now ends at −k, the clockwise turn.
     await figure.getByRole('radio', { name: /Q\* v Q/ }).check();
     await expect(steps.nth(5)).toContainText('clockwise');
-    expect(await steps.nth(5).locator('annotation').first().textContent()).toMatch(/= -k$/);
+    await expect(steps.nth(5).locator('annotation').first()).toHaveText(/= -k$/);
     await figure.getByRole('button', { name: 'Show all steps' }).click();
     await expect(status).toHaveText('All 6 steps');
     for (let i = 0; i < 6; i++) await expect(steps.nth(i)).toBeVisible();

@@ -9,7 +9,7 @@ import { quatWords } from '../hamilton-product/words.ts';
 
 const params = [
   param.quaternion({ name: 'q', label: 'q = q₀ + q₁i + q₂j + q₃k', default: [1, 1, 1, 1], min: -3, max: 3, step: 0.1, help: 'The quaternion to conjugate and invert.' }),
-  param.quaternion({ name: 'p', label: 'p, a second quaternion', default: [2, 1, 0, 2], min: -3, max: 3, step: 0.1, help: 'Used only for the norm of a product, N(pq) = N(p)N(q).' }),
+  param.quaternion({ name: 'p', label: 'p, a second quaternion', componentLabels: ['p₀', 'p₁', 'p₂', 'p₃'], default: [2, 1, 0, 2], min: -3, max: 3, step: 0.1, help: 'Used only for the norm of a product, N(pq) = N(p)N(q).' }),
 ] as const;
 
 export type ConjugateNormInverseParams = ParamsOf<typeof params>;

@@ -10,7 +10,7 @@ import { createPanel } from './panel.ts';
 import { quatWords } from './words.ts';
 
 const params = [
-  param.quaternion({ name: 'p', label: 'P = p₀ + p₁i + p₂j + p₃k', default: [1, 2, -1, 0], min: -3, max: 3, step: 0.1, help: 'The left factor.' }),
+  param.quaternion({ name: 'p', label: 'P = p₀ + p₁i + p₂j + p₃k', componentLabels: ['p₀', 'p₁', 'p₂', 'p₃'], default: [1, 2, -1, 0], min: -3, max: 3, step: 0.1, help: 'The left factor.' }),
   param.quaternion({ name: 'q', label: 'Q = q₀ + q₁i + q₂j + q₃k', default: [2, 1, 1, 1], min: -3, max: 3, step: 0.1, help: 'The right factor.' }),
 ] as const;
 

@@ -98,6 +98,7 @@ const params = [
   param.quaternion({
     name: 'rq',
     label: 'R = r₀ + r₁i + r₂j + r₃k',
+    componentLabels: ['r₀', 'r₁', 'r₂', 'r₃'],
     default: [0.6, 0, 0.8, 0],
     min: -3,
     max: 3,
