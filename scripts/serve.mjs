@@ -3,9 +3,12 @@
 // Usage: node scripts/serve.mjs [--dir dist] [--port 4173] [--prefix /courses/math101/quaternions/] [--csp]
 //   --prefix serves the site under a sub-folder, as a course site would;
 //   --csp adds the Content-Security-Policy header the README documents.
+// Text (HTML, scripts, styles) is sent gzip-compressed to a browser that accepts it, as any static
+// host does: the article's HTML is 1.58 MB, 84 KB compressed.
 import { createServer } from 'node:http';
-import { createReadStream, statSync } from 'node:fs';
+import { createReadStream, readFileSync, statSync } from 'node:fs';
 import { extname, join, normalize, resolve, sep } from 'node:path';
+import { gzipSync } from 'node:zlib';
 
 const args = process.argv.slice(2);
 const opt = (name, fallback) => {
@@ -40,6 +43,18 @@ const TYPES = {
   '.txt': 'text/plain; charset=utf-8',
 };
 
+const COMPRESSIBLE = new Set(['.html', '.js', '.mjs', '.css', '.json', '.svg', '.txt']);
+/** Compressed bodies, by path, kept while the file's size and time are unchanged. */
+const gzipped = new Map();
+function gzipOf(file) {
+  const key = `${file.size}:${file.mtimeMs}`;
+  const hit = gzipped.get(file.full);
+  if (hit && hit.key === key) return hit.body;
+  const body = gzipSync(readFileSync(file.full), { level: 9 });
+  gzipped.set(file.full, { key, body });
+  return body;
+}
+
 function fileFor(urlPath) {
   if (!urlPath.startsWith(prefix)) return null;
   let rel = decodeURIComponent(urlPath.slice(prefix.length));
@@ -49,7 +64,7 @@ function fileFor(urlPath) {
   try {
     const st = statSync(full);
     if (st.isDirectory()) return fileFor(urlPath.replace(/\/?$/, '/'));
-    return { full, size: st.size };
+    return { full, size: st.size, mtimeMs: st.mtimeMs };
   } catch {
     return null;
   }
@@ -80,11 +95,15 @@ const server = createServer((req, res) => {
     res.end('Not found\n');
     return;
   }
-  res.writeHead(200, {
-    ...headers,
-    'Content-Type': TYPES[extname(file.full).toLowerCase()] ?? 'application/octet-stream',
-    'Content-Length': file.size,
-  });
+  const ext = extname(file.full).toLowerCase();
+  const type = TYPES[ext] ?? 'application/octet-stream';
+  if (COMPRESSIBLE.has(ext) && /\bgzip\b/.test(String(req.headers['accept-encoding'] ?? ''))) {
+    const body = gzipOf(file);
+    res.writeHead(200, { ...headers, 'Content-Type': type, 'Content-Encoding': 'gzip', 'Content-Length': body.length, Vary: 'Accept-Encoding' });
+    res.end(req.method === 'HEAD' ? undefined : body);
+    return;
+  }
+  res.writeHead(200, { ...headers, 'Content-Type': type, 'Content-Length': file.size, ...(COMPRESSIBLE.has(ext) ? { Vary: 'Accept-Encoding' } : {}) });
   if (req.method === 'HEAD') res.end();
   else createReadStream(file.full).pipe(res);
 });
