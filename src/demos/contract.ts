@@ -8,7 +8,7 @@ import type { DemoView } from '../stage/view.ts';
 export type OutputValue = number | string | boolean | readonly number[] | null;
 export type Outputs = Record<string, OutputValue>;
 
-/** One line of the live readout: TeX (typeset with KaTeX) or plain text. */
+/** One line of the live readout: TeX (typeset as MathML by src/ui/tex.ts) or plain text. */
 export type Readout =
   | { readonly label: string; readonly tex: string; readonly display?: boolean }
   | { readonly label: string; readonly text: string };
@@ -27,6 +27,11 @@ export interface DemoDefinition<S extends Schema = Schema, O extends Outputs = O
   readonly paperRef: string;
   readonly params: S;
   readonly presets?: readonly Preset<ParamsOf<S>>[];
+  /**
+   * 'wide': two square views side by side need the card's width, so on a wide screen the view spans
+   * the card and the controls flow in two columns under it. Default: the view beside the controls.
+   */
+  readonly layout?: 'wide';
   /** Pure: the outputs from the params, with src/math alone. May throw nothing on valid params. */
   compute(params: ParamsOf<S>): O;
   /** The live readouts (numbers, live equations). */

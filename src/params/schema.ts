@@ -216,3 +216,16 @@ export const param = {
   }),
   toggle: <const N extends string>(s: Omit<ToggleSpec<N>, 'kind'>): ToggleSpec<N> => ({ kind: 'toggle', ...s }),
 };
+
+/**
+ * The axis most demos share: a parameter named `axis`, labelled "Axis u" unless told, with the basis
+ * presets and then any of the demo's own; it is normalised before use.
+ */
+export function basisAxis(s: {
+  readonly default: Vec3;
+  readonly help: string;
+  readonly label?: string;
+  readonly morePresets?: readonly { readonly label: string; readonly value: Vec3 }[];
+}): AxisSpec<'axis'> {
+  return param.axis({ name: 'axis', label: s.label ?? 'Axis u', default: s.default, help: s.help, presets: [...BASIS_AXIS_PRESETS, ...(s.morePresets ?? [])] });
+}

@@ -117,7 +117,8 @@ export function mountDemo(container: HTMLElement, demo: AnyDemo, options: MountO
     actions,
   );
   const body = h('div', { class: 'demo-body' }, viewBox, side, panel?.placement === 'below' ? h('div', { class: 'demo-below' }, panel.element) : null);
-  container.classList.add('demo--mounted', `demo--${options.mode}`);
+  const classes = ['demo--mounted', `demo--${options.mode}`, ...(demo.layout === 'wide' ? ['demo--wide'] : [])];
+  container.classList.add(...classes);
   // Alone on a page (embed), the demo brings its own headings: the site as h1, the demo as h2, so
   // that a panel's h3 headings nest the same way as in the article (section h2, panel h3).
   const ownTitle = container.querySelector('.demo-title')
@@ -264,7 +265,7 @@ export function mountDemo(container: HTMLElement, demo: AnyDemo, options: MountO
       listeners.clear();
       body.remove();
       ownTitle?.remove();
-      container.classList.remove('demo--mounted', `demo--${options.mode}`);
+      container.classList.remove(...classes);
     },
   };
   return api;

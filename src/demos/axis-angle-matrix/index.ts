@@ -5,23 +5,14 @@
 import './style.css';
 import { axisAngleMatrix4, degToRad, determinant3, maxAbsDiff, normalize3 } from '../../math/index.ts';
 import type { Mat3, Mat4 } from '../../math/index.ts';
-import { BASIS_AXIS_PRESETS, param, type ParamsOf } from '../../params/schema.ts';
+import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo, type Readout } from '../contract.ts';
 import { deg, num, texNum, texVec, vecWords } from '../format.ts';
 import { createPanel } from './panel.ts';
 import { printedMatrix4 } from './terms.ts';
 
 const params = [
-  param.axis({
-    name: 'axis',
-    label: 'Axis u',
-    default: [2, 3, 6],
-    help: 'The axis of glRotated; any non-zero vector, normalised to û before use.',
-    presets: [
-      ...BASIS_AXIS_PRESETS,
-      { label: '(2, 3, 6)', value: [2, 3, 6] },
-    ],
-  }),
+  basisAxis({ default: [2, 3, 6], help: 'The axis of glRotated; any non-zero vector, normalised to û before use.', morePresets: [{ label: '(2, 3, 6)', value: [2, 3, 6] }] }),
   param.angle({
     name: 'angle',
     label: 'Angle β',

@@ -142,6 +142,7 @@ export type CompositionOutputs = ReturnType<typeof compute>;
 
 export default defineDemo({
   id: 'composition',
+  layout: 'wide',
   title: 'PQ or QP: the order of two turns',
   summary:
     'Two rotations P and Q applied to an aircraft in both orders, PQ beside QP, acted out step by step about the world’s axes or about the aircraft’s own: the results differ unless the axes are parallel.',

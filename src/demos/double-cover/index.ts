@@ -18,21 +18,13 @@ import {
   type Quat,
   type Vec3,
 } from '../../math/index.ts';
-import { BASIS_AXIS_PRESETS, param, type ParamsOf } from '../../params/schema.ts';
+import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
 import { deg, num, texMatrix, texNum, texQuat, vecWords } from '../format.ts';
 import { quatWords } from '../rotate-vector/exact.ts';
 
 const params = [
-  param.axis({
-    name: 'axis',
-    label: 'Axis u',
-    default: [0, 0, 1],
-    help: 'The axis of the turn; normalised before use.',
-    presets: [
-      ...BASIS_AXIS_PRESETS,
-    ],
-  }),
+  basisAxis({ default: [0, 0, 1], help: 'The axis of the turn; normalised before use.' }),
   param.angle({
     name: 'angle',
     label: 'Turn θ',

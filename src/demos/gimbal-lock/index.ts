@@ -127,6 +127,7 @@ function lockWords(p: GimbalLockParams, o: GimbalLockOutputs): string {
 
 export default defineDemo({
   id: 'gimbal-lock',
+  layout: 'wide',
   title: 'Gimbal lock: three rings, and one quaternion',
   summary:
     'Euler angles as three nested gimbal rings carrying an aircraft; at pitch ±90° two rings turn about the same axis and one direction of turning is lost. Beside it the same orientation as a quaternion, turned about the world axes, which never locks.',

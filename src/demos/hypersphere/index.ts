@@ -6,21 +6,13 @@
 // circle through 1 and û, which the projection shows as the line along û, reaching −1 (infinity)
 // at θ = 360°. Two insets build the same projection one and two dimensions lower.
 import { degToRad, fromAxisAngle, length3, negate, normalize3, type Quat, type Vec3 } from '../../math/index.ts';
-import { BASIS_AXIS_PRESETS, param, type ParamsOf } from '../../params/schema.ts';
+import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
 import { deg, num, texNum, texQuat, texVec, vecWords } from '../format.ts';
 import './style.css';
 
 const params = [
-  param.axis({
-    name: 'axis',
-    label: 'Axis û',
-    default: [0.3, -0.6, 1],
-    help: 'The axis of the rotation; q lies on the great circle through 1 and û.',
-    presets: [
-      ...BASIS_AXIS_PRESETS,
-    ],
-  }),
+  basisAxis({ default: [0.3, -0.6, 1], help: 'The axis of the rotation; q lies on the great circle through 1 and û.', label: 'Axis û' }),
   param.angle({
     name: 'angle',
     label: 'Angle θ',

@@ -21,22 +21,14 @@ import {
   transpose3,
   type Vec3,
 } from '../../math/index.ts';
-import { BASIS_AXIS_PRESETS, param, type ParamsOf } from '../../params/schema.ts';
+import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
 import { deg, texNum, texQuat, texVec, vecWords } from '../format.ts';
 import { createMatrixPanel } from './panel.ts';
 import { paperFormMatrix } from './paper-matrix.ts';
 
 const params = [
-  param.axis({
-    name: 'axis',
-    label: 'Axis u',
-    default: [0, 0, 1],
-    help: 'The axis of the turn; normalised before use.',
-    presets: [
-      ...BASIS_AXIS_PRESETS,
-    ],
-  }),
+  basisAxis({ default: [0, 0, 1], help: 'The axis of the turn; normalised before use.' }),
   param.angle({
     name: 'angle',
     label: 'Angle β',

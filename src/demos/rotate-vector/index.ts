@@ -3,21 +3,13 @@
 // The encoding switch reads the angle as the paper's θ in Q = cos θ + u sin θ instead (a turn by
 // 2θ), and the panel steps through the paper's algebra of §4 with the reader's numbers.
 import { conjugate, degToRad, fromAxisAngle, length3, normalize3, sandwich } from '../../math/index.ts';
-import { BASIS_AXIS_PRESETS, param, type ParamsOf } from '../../params/schema.ts';
+import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
 import { deg, texNum, texQuat, texVec, vecWords } from '../format.ts';
 import { createStepsPanel } from './steps.ts';
 
 const params = [
-  param.axis({
-    name: 'axis',
-    label: 'Axis u',
-    default: [1, 0, 0],
-    help: 'The axis of rotation; any non-zero vector, normalised before use.',
-    presets: [
-      ...BASIS_AXIS_PRESETS,
-    ],
-  }),
+  basisAxis({ default: [1, 0, 0], help: 'The axis of rotation; any non-zero vector, normalised before use.' }),
   param.angle({
     name: 'angle',
     label: 'Angle θ',

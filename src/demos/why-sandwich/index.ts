@@ -30,7 +30,7 @@ import {
   type Quat,
   type Vec3,
 } from '../../math/index.ts';
-import { BASIS_AXIS_PRESETS, param, type ParamsOf } from '../../params/schema.ts';
+import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
 import { deg, num, texNum, texQuat, texVec, vecWords } from '../format.ts';
 import { quatWords } from '../rotate-vector/exact.ts';
@@ -57,15 +57,7 @@ const params = [
     ],
     help: 'Axis and angle give the unit quaternion cos(θ/2) + u sin(θ/2); four components give any quaternion.',
   }),
-  param.axis({
-    name: 'axis',
-    label: 'Axis u',
-    default: [0, 0, 1],
-    help: 'The axis of Q (when Q is given by axis and angle); normalised before use.',
-    presets: [
-      ...BASIS_AXIS_PRESETS,
-    ],
-  }),
+  basisAxis({ default: [0, 0, 1], help: 'The axis of Q (when Q is given by axis and angle); normalised before use.' }),
   param.angle({
     name: 'angle',
     label: 'Turn θ',
