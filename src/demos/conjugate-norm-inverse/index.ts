@@ -4,8 +4,7 @@
 import { conjugate, inverse, multiply, norm, normSquared, vectorPart, length3, type Quat } from '../../math/index.ts';
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo, type Readout } from '../contract.ts';
-import { num, texNum, texQuat } from '../format.ts';
-import { quatWords } from '../hamilton-product/words.ts';
+import { num, quatWords, texNum, texQuat } from '../format.ts';
 
 const params = [
   param.quaternion({ name: 'q', label: 'q = q₀ + q₁i + q₂j + q₃k', default: [1, 1, 1, 1], min: -3, max: 3, step: 0.1, help: 'The quaternion to conjugate and invert.' }),

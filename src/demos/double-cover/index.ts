@@ -20,8 +20,7 @@ import {
 } from '../../math/index.ts';
 import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
-import { deg, num, texMatrix, texNum, texQuat, vecWords } from '../format.ts';
-import { quatWords } from '../rotate-vector/exact.ts';
+import { deg, num, quatWords, texMatrix, texNum, texQuat, vecWords } from '../format.ts';
 
 const params = [
   basisAxis({ default: [0, 0, 1], help: 'The axis of the turn; normalised before use.' }),

@@ -5,9 +5,8 @@ import './style.css';
 import { cross, dot3, length3, multiply, scale3, sub, vectorPart } from '../../math/index.ts';
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
-import { texNum, texQuat, texVec, vecWords } from '../format.ts';
+import { quatWords, texNum, texQuat, texVec, vecWords } from '../format.ts';
 import { createPanel } from './panel.ts';
-import { quatWords } from './words.ts';
 
 const params = [
   param.quaternion({ name: 'p', label: 'P = p₀ + p₁i + p₂j + p₃k', componentLabels: ['p₀', 'p₁', 'p₂', 'p₃'], default: [1, 2, -1, 0], min: -3, max: 3, step: 0.1, help: 'The left factor.' }),

@@ -70,20 +70,6 @@ export function texVecTerms(v: Vec3, digits = 3, exact = true): string {
   return texTerms(v, ['i', 'j', 'k'], digits, exact);
 }
 
-/** A quaternion in words: "0.707 + 0.707i", "−1", "0.5 − 0.5j + 0.5k" (zero terms left out). */
-export function quatWords(q: Quat, digits = 3): string {
-  const units = ['', 'i', 'j', 'k'];
-  const parts: string[] = [];
-  q.forEach((c, i) => {
-    const s = num(Math.abs(c), digits);
-    if (s === '0') return;
-    const body = units[i] === '' ? s : s === '1' ? units[i]! : `${s}${units[i]}`;
-    if (parts.length === 0) parts.push(c < 0 ? `−${body}` : body);
-    else parts.push(`${c < 0 ? '−' : '+'} ${body}`);
-  });
-  return parts.length ? parts.join(' ') : '0';
-}
-
 /** A tuple "(√2/2, 0, 1)" in TeX, each entry exact when it can be. */
 export function texTupleExact(v: readonly number[], digits = 3): string {
   return `(${v.map((x) => texExact(x, digits)).join(',\\ ')})`;

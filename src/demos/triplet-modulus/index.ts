@@ -6,8 +6,7 @@ import './style.css';
 import { multiply, normSquared, tripletModulus, tripletMultiply, type Quat, type Triplet } from '../../math/index.ts';
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo, type Readout } from '../contract.ts';
-import { num, texNum } from '../format.ts';
-import { quatWords } from '../hamilton-product/words.ts';
+import { num, quatWords, texNum } from '../format.ts';
 import { createPanel } from './panel.ts';
 
 const params = [

@@ -32,8 +32,7 @@ import {
 } from '../../math/index.ts';
 import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
-import { deg, num, texNum, texQuat, texVec, vecWords } from '../format.ts';
-import { quatWords } from '../rotate-vector/exact.ts';
+import { deg, num, quatWords, texNum, texQuat, texVec, vecWords } from '../format.ts';
 import { createPanel } from './panel.ts';
 import './style.css';
 
