@@ -7,24 +7,16 @@ import { prerender } from './scripts/prerender.ts';
 
 const src = resolve(import.meta.dirname, 'src');
 
-/** KaTeX's stylesheet lists each font three times (woff2, woff, ttf); every browser we support takes woff2. */
-function woff2Only(): Plugin {
-  return {
-    name: 'quaternion-explainer:woff2-only',
-    transform(code, id) {
-      if (!/\.css(\?.*)?$/.test(id)) return null;
-      return code.replace(/,\s*url\([^)]*\)\s*format\(["']?(woff|truetype)["']?\)/g, '');
-    },
-  };
-}
-
-/** In the single file, the article's script is the one that also serves as the embed page. */
+/**
+ * In the single file, the article's script is the one that also serves as the embed page, and the
+ * math font is inside the stylesheet, so there is nothing to preload.
+ */
 function singleEntry(): Plugin {
   return {
     name: 'quaternion-explainer:single-entry',
     transformIndexHtml: {
       order: 'pre',
-      handler: (html) => html.replace('./pages/article.ts', './pages/single.ts'),
+      handler: (html) => html.replace('./pages/article.ts', './pages/single.ts').replace(/\s*<link rel="preload"[^>]*as="font"[^>]*>/, ''),
     },
   };
 }
@@ -37,7 +29,7 @@ export default defineConfig(({ mode }) => {
     root: src,
     base: './',
     publicDir: single ? false : resolve(import.meta.dirname, 'public'),
-    plugins: [prerender(src), woff2Only(), ...(single ? [singleEntry()] : [])],
+    plugins: [prerender(src), ...(single ? [singleEntry()] : [])],
     build: {
       outDir,
       emptyOutDir: true,

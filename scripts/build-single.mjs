@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // npm run build:single — the whole site as ONE HTML file (dist-single/quaternions.html): scripts,
-// styles, KaTeX's fonts and images inlined, so it opens from disk (file://) with no server and can
+// styles, the math font and images inlined, so it opens from disk (file://) with no server and can
 // be uploaded to an LMS as a single file. The same file is the embed page: quaternions.html?demo=<id>.
 import { spawnSync } from 'node:child_process';
 import { readFileSync, readdirSync, rmSync, statSync, writeFileSync } from 'node:fs';

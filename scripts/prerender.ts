@@ -1,12 +1,13 @@
 // Build-time prerendering for the HTML pages, as a Vite plugin: expands
 //   <!-- include article/s4-rotation.html -->   (a file under src/)
-// and typesets TeX with KaTeX, so that the article reads, equations included, before any script:
-//   \( … \) inline,   \[ … \] display (wrapped in a box that scrolls sideways on narrow screens).
-// Inside TeX, write &lt; &gt; &amp; for < > &.
+// and typesets TeX as MathML with the site's own typesetter (src/ui/tex.ts, the one the live
+// equations use), so that the article reads, equations included, before any script:
+//   \( … \) inline,   \[ … \] display (wrapped in a box that scrolls sideways on narrow screens,
+//   with its \tag{n} number beside it). Inside TeX, write &lt; &gt; &amp; for < > &.
 import { readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
-import katex from 'katex';
 import type { Plugin } from 'vite';
+import { parseTex, toMarkup } from '../src/ui/tex.ts';
 
 const INCLUDE = /<!--\s*include\s+([\w./-]+)\s*-->/g;
 
@@ -27,6 +28,15 @@ export function expandIncludes(html: string, root: string, seen: string[] = []):
   return { html: out, files };
 }
 
+/** One equation as MathML markup; throws on TeX outside the typesetter's subset. */
+function typesetOne(tex: string, display: boolean): string {
+  const { root, errors, tag } = parseTex(tex, display);
+  if (errors.length) throw new Error(`prerender: ${errors.join('; ')} in ${JSON.stringify(tex)}`);
+  const math = toMarkup(root);
+  if (!display) return math;
+  return tag === undefined ? `<div class="eq">${math}</div>` : `<div class="eq eq--tagged">${math}<span class="eq-tag">(${tag})</span></div>`;
+}
+
 /** Typesets \( \) and \[ \] outside <script>, <style>, <code> and <pre>. Throws on a TeX error. */
 export function typesetTex(html: string): string {
   const parts = html.split(/(<script[\s\S]*?<\/script>|<style[\s\S]*?<\/style>|<pre[\s\S]*?<\/pre>|<code[\s\S]*?<\/code>)/);
@@ -34,13 +44,8 @@ export function typesetTex(html: string): string {
     .map((part, i) => {
       if (i % 2 === 1) return part;
       return part
-        .replace(/\\\[([\s\S]+?)\\\]/g, (_m, tex: string) => {
-          const rendered = katex.renderToString(decodeEntities(tex.trim()), { displayMode: true, throwOnError: true, output: 'htmlAndMathml' });
-          return `<div class="eq">${rendered}</div>`;
-        })
-        .replace(/\\\(([\s\S]+?)\\\)/g, (_m, tex: string) =>
-          katex.renderToString(decodeEntities(tex.trim()), { displayMode: false, throwOnError: true, output: 'htmlAndMathml' }),
-        );
+        .replace(/\\\[([\s\S]+?)\\\]/g, (_m, tex: string) => typesetOne(decodeEntities(tex.trim()), true))
+        .replace(/\\\(([\s\S]+?)\\\)/g, (_m, tex: string) => typesetOne(decodeEntities(tex.trim()), false));
     })
     .join('');
 }

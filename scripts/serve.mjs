@@ -20,11 +20,11 @@ const prefix = ('/' + opt('prefix', '/').replace(/^\/+|\/+$/g, '') + '/').replac
 const wantedPort = Number(opt('port', process.env.PORT ?? '4173'));
 const csp = args.includes('--csp');
 
-// The policy the README and the instructors' page document; style-src-attr for KaTeX's inline
-// styles, img-src data:/blob: for the favicon stub and a picture the reader opens in the colour demo.
+// The policy the README and the instructors' page document: no inline script or style at all;
+// img-src data:/blob: for the favicon stub and a picture the reader opens in the colour demo.
 const CSP =
   "default-src 'self'; script-src 'self'; object-src 'none'; base-uri 'none'; " +
-  "style-src 'self'; style-src-attr 'unsafe-inline'; img-src 'self' data: blob:";
+  "style-src 'self'; img-src 'self' data: blob:";
 
 const TYPES = {
   '.html': 'text/html; charset=utf-8',

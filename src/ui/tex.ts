@@ -1,12 +1,14 @@
-// Live equations: the small part of TeX that the demos' readouts write, turned into MathML, which
-// the browser lays out itself. The article's fixed equations are typeset with KaTeX at build time;
-// the live ones change with every slider move, and a converter for this subset is a few kilobytes
-// where KaTeX is 78 KB of script.
+// The site's one typesetter: the part of TeX that the article and the demos' readouts write,
+// turned into MathML, which the browser lays out itself with the bundled math font (a subset of
+// Latin Modern Math, whose MATH table places scripts, fractions and radicals). The article's fixed
+// equations go through it at build time (scripts/prerender.ts, with toMarkup), the live ones on
+// every slider move (renderTex): a converter for this subset is a few kilobytes of script.
 //
 // parseTex() is pure (a tree of plain objects, testable without a DOM); renderTex() builds the
-// elements with createElementNS, never from markup. The TeX source is kept in an <annotation>, as
-// KaTeX does, for copying and for tests. Anything outside the subset is shown as an <merror> and
-// listed in `errors`, so a unit test over every demo's readouts proves the subset is enough.
+// elements with createElementNS, never from markup. The TeX source is kept in an <annotation>, for
+// copying and for tests. Anything outside the subset is shown as an <merror> and listed in
+// `errors`: the build fails on one in the article, and a unit test runs every demo's readouts
+// through it, so the subset is proved enough.
 
 export interface MathNode {
   readonly tag: string;
@@ -17,6 +19,8 @@ export interface MathNode {
 export interface ParsedTex {
   readonly root: MathNode;
   readonly errors: readonly string[];
+  /** The equation's number from \\tag{…}, set beside a display equation by its page. */
+  readonly tag?: string;
 }
 
 const el = (tag: string, children: (MathNode | string)[], attrs?: Record<string, string>): MathNode =>
@@ -37,11 +41,32 @@ const OPERATORS: Record<string, string> = {
   dots: '…', ldots: '…', cdots: '⋯', infty: '∞', partial: '∂', perp: '⊥', '|': '‖',
 };
 
+/** The brackets among them, which keep their size unless \\left, \\right or \\big ask otherwise. */
+const FENCE_COMMANDS = new Set(['lvert', 'rvert', 'vert', 'lVert', 'rVert', '{', '}', 'langle', 'rangle', '|']);
+
 const FUNCTIONS = new Set(['sin', 'cos', 'tan', 'max', 'min', 'det', 'arccos', 'arcsin', 'arctan', 'exp', 'log', 'ln', 'sgn']);
 
 const SPACES: Record<string, string> = { ',': '0.1667em', ':': '0.2222em', ';': '0.2778em', ' ': '0.3333em', quad: '1em', qquad: '2em', '!': '-0.1667em' };
 
-const FONTS: Record<string, string> = { mathsf: 'tex-sf', mathit: 'tex-it', mathrm: 'tex-rm', mathbf: 'tex-bf', texttt: 'tex-tt', mathbb: 'tex-bb' };
+/**
+ * Letter styles, as the Unicode mathematical alphanumerics the math font has (MathML Core leaves
+ * mathvariant other than "normal" to the characters themselves): the offset of capital A, of
+ * small a, and the letters that sit elsewhere (Planck's ℎ, the double-struck ℝ, ℂ, ℍ …).
+ */
+const LETTER_STYLES: Record<string, { upper: number; lower: number; holes: Record<string, string> }> = {
+  mathit: { upper: 0x1d434, lower: 0x1d44e, holes: { h: 'ℎ' } },
+  mathbf: { upper: 0x1d400, lower: 0x1d41a, holes: {} },
+  mathsf: { upper: 0x1d5a0, lower: 0x1d5ba, holes: {} },
+  mathbb: { upper: 0x1d538, lower: 0x1d552, holes: { C: 'ℂ', H: 'ℍ', N: 'ℕ', P: 'ℙ', Q: 'ℚ', R: 'ℝ', Z: 'ℤ' } },
+};
+
+/** `text` in a letter style: A–Z and a–z mapped, anything else kept. */
+export function styledLetters(text: string, style: string): string {
+  const s = LETTER_STYLES[style]!;
+  return [...text]
+    .map((c) => s.holes[c] ?? (/[A-Z]/.test(c) ? String.fromCodePoint(s.upper + c.charCodeAt(0) - 65) : /[a-z]/.test(c) ? String.fromCodePoint(s.lower + c.charCodeAt(0) - 97) : c))
+    .join('');
+}
 
 /** The matrix environments, with their fences drawn by CSS (no font needs a MATH table). */
 const MATRICES: Record<string, string> = { matrix: 'tex-matrix', pmatrix: 'tex-pmatrix', bmatrix: 'tex-bmatrix', vmatrix: 'tex-vmatrix' };
@@ -77,6 +102,7 @@ function tokenize(tex: string): Token[] {
 class Parser {
   private pos = 0;
   readonly errors: string[] = [];
+  tag: string | undefined;
   constructor(private readonly tokens: Token[]) {}
 
   private peek(skipSpace = true): Token | undefined {
@@ -130,6 +156,11 @@ class Parser {
   /** A {group} or a single token, as one node (the argument of \frac, ^, \vec …). */
   argument(): MathNode {
     const t = this.peek();
+    // One token is one digit: \tfrac12 is ½.
+    if (t?.kind === 'num' && t.value.length > 1) {
+      this.tokens.splice(this.pos + 1, 0, { kind: 'num', value: t.value.slice(1) });
+      this.tokens[this.pos] = { kind: 'num', value: t.value[0]! };
+    }
     if (t?.kind === 'char' && t.value === '{') {
       this.next();
       const inner = this.list();
@@ -189,6 +220,8 @@ class Parser {
         sup = sup ? row([sup, mo('′')]) : mo('′');
       } else break;
     }
+    // \underbrace{…}_{label}: the label goes under the brace.
+    if (base.attrs?.class === 'tex-underbrace' && sub && !sup) return el('munder', [base, sub]);
     if (sub && sup) base = el('msubsup', [base, sub, sup]);
     else if (sub) base = el('msub', [base, sub]);
     else if (sup) base = el('msup', [base, sup]);
@@ -211,25 +244,37 @@ class Parser {
         this.errors.push(`unexpected ${t.value}`);
         return el('merror', [el('mtext', [t.value])]);
       }
-      return mo(t.value);
+      // A bracket as typed keeps its size (TeX's rule; MathML would stretch it to the row).
+      return FENCES.has(t.value) ? el('mo', [t.value], { stretchy: 'false' }) : mo(t.value);
     }
     return this.command(t.value);
   }
 
   private command(name: string): MathNode {
     if (name in GREEK) return /[A-Z]/.test(name[0]!) ? el('mi', [GREEK[name]!], { mathvariant: 'normal' }) : mi(GREEK[name]!);
-    if (name in OPERATORS) return mo(OPERATORS[name]!);
+    if (name in OPERATORS) {
+      if (!FENCE_COMMANDS.has(name)) return mo(OPERATORS[name]!);
+      // \lvert and \rvert open and close (no space inside), where a bare | would be a relation.
+      const form = /^(l|lang)/.test(name) ? { form: 'prefix' } : /^(r|rang)/.test(name) ? { form: 'postfix' } : {};
+      return el('mo', [OPERATORS[name]!], { stretchy: 'false', ...form });
+    }
     if (name in SPACES) return space(SPACES[name]!);
     if (name === '\\') return el('mspace', [], { linebreak: 'newline' });
     if (name === '_' || name === '#' || name === '%' || name === '&' || name === '$') return mo(name);
     if (FUNCTIONS.has(name)) return fn(name);
     if (name === 'operatorname') return fn(this.rawGroup());
     if (name === 'text') return el('mtext', [this.rawGroup()]);
-    if (name in FONTS) {
-      const cls = FONTS[name]!;
-      const text = this.rawGroup();
-      return name === 'texttt' ? el('mtext', [text], { class: cls }) : el('mi', [text], { mathvariant: 'normal', class: cls });
+    if (name in LETTER_STYLES) {
+      const text = styledLetters(this.rawGroup(), name);
+      return [...text].length === 1 ? el('mi', [text]) : el('mi', [text], { mathvariant: 'normal' });
     }
+    if (name === 'mathrm') return el('mi', [this.rawGroup()], { mathvariant: 'normal' });
+    if (name === 'texttt') return el('mtext', [this.rawGroup()], { class: 'tex-tt' });
+    if (name === 'tag') {
+      this.tag = this.rawGroup();
+      return el('mrow', []);
+    }
+    if (name === 'underbrace') return el('munder', [this.argument(), el('mo', ['⏟'], { stretchy: 'true' })], { class: 'tex-underbrace', accentunder: 'true' });
     if (name === 'frac' || name === 'tfrac' || name === 'dfrac') {
       const frac = el('mfrac', [this.argument(), this.argument()]);
       return name === 'frac' ? frac : el('mstyle', [frac], { displaystyle: String(name === 'dfrac'), scriptlevel: name === 'dfrac' ? '0' : '1' });
@@ -299,6 +344,7 @@ class Parser {
   }
 }
 
+const FENCES = new Set(['(', ')', '[', ']', '|', '/']);
 const CLOSING = new Set([')', ']', '|', '}', '⟩', '‖', '′']);
 
 /** True when a + or − would be a sign, not a binary operator: nothing before it but spaces or an operator. */
@@ -346,7 +392,19 @@ export function parseTex(tex: string, display = false): ParsedTex {
     [el('semantics', [el('mrow', body), el('annotation', [tex], { encoding: 'application/x-tex' })])],
     display ? { class: 'tex', display: 'block' } : { class: 'tex' },
   );
-  return { root, errors: parser.errors };
+  return parser.tag === undefined ? { root, errors: parser.errors } : { root, errors: parser.errors, tag: parser.tag };
+}
+
+const ESCAPES: Record<string, string> = { '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' };
+const escape = (s: string): string => s.replace(/[&<>"]/g, (c) => ESCAPES[c]!);
+
+/** The tree as MathML markup, for pages written at build time (every text and value escaped). */
+export function toMarkup(node: MathNode | string): string {
+  if (typeof node === 'string') return escape(node);
+  const attrs = Object.entries(node.attrs ?? {})
+    .map(([k, v]) => ` ${k}="${escape(v)}"`)
+    .join('');
+  return `<${node.tag}${attrs}>${node.children.map(toMarkup).join('')}</${node.tag}>`;
 }
 
 const MATHML = 'http://www.w3.org/1998/Math/MathML';

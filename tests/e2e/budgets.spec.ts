@@ -18,8 +18,8 @@ const kb = (n: number): string => `${(n / KB).toFixed(1)} KB`;
 test('JavaScript needed before the text and the first equation are on screen: at most 40 KB gzipped', () => {
   const html = readFileSync(join(DIST, 'index.html'), 'utf8');
   // The text and the equations are in the HTML itself, typeset at build time.
-  expect(html).toContain('class="katex"');
-  expect(html.indexOf('class="katex"')).toBeLessThan(html.indexOf('data-demo='));
+  expect(html).toContain('<math class="tex"');
+  expect(html.indexOf('<math class="tex"')).toBeLessThan(html.indexOf('data-demo='));
   const scripts = [...html.matchAll(/<script[^>]+src="\.\/([^"]+)"/g), ...html.matchAll(/<link rel="modulepreload"[^>]+href="\.\/([^"]+)"/g)].map((m) => m[1]!);
   expect(scripts.length).toBeGreaterThan(0);
   const total = scripts.reduce((sum, file) => sum + gz(readFileSync(join(DIST, file))), 0);

@@ -138,10 +138,9 @@ export async function waitForQuiet(page: Page): Promise<void> {
  * of a page whose markup was already checked.
  */
 export async function axe(page: Page, what: string, coloursOnly = false): Promise<void> {
-  // The article's 691 equations are KaTeX's (an aria-hidden layout of a span a glyph, and its MathML
-  // twin for screen readers): a library's output, left out so that axe checks the site's own markup
-  // in a fraction of the time. The live equations (MathML of src/ui/tex.ts) are checked.
-  const builder = new AxeBuilder({ page }).exclude('.katex');
+  // Legacy mode runs axe in the page itself: the default opens a blank page for every check to merge
+  // the results of cross-origin frames, which these pages do not have (measured: 4.5 s → 2.2 s a page).
+  const builder = new AxeBuilder({ page }).setLegacyMode(true);
   const results = await (coloursOnly ? builder.withRules(['color-contrast', 'link-in-text-block']) : builder.withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'best-practice'])).analyze();
   const found = results.violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.length} × ${v.nodes[0]?.target.join(' ')} — ${v.help}`);
   expect(found, `axe violations on ${what}`).toEqual([]);

@@ -19,7 +19,7 @@ async function orangeAt(page: Page, world: Vector3): Promise<number> {
   return countNear(await shot(page), at.x, at.y, ORANGE, 1, 45);
 }
 
-/** The TeX source KaTeX keeps in its MathML annotation. */
+/** The TeX source the typesetter keeps in its MathML annotation. */
 async function texOf(locator: Locator): Promise<string> {
   return (await locator.locator('annotation').first().textContent()) ?? '';
 }

@@ -20,7 +20,7 @@ function zyx(yaw: number, pitch: number, roll: number): Quaternion {
   return new Quaternion().setFromEuler(new Euler(rad(roll), rad(pitch), rad(yaw), 'ZYX'));
 }
 
-/** The quaternion of the "Quaternion" readout, read from KaTeX's TeX annotation: [w, x, y, z]. */
+/** The quaternion of the "Quaternion" readout, read from its TeX annotation: [w, x, y, z]. */
 async function readQuat(root: Locator): Promise<Quaternion> {
   const tex = await root.locator('.readout', { hasText: 'Quaternion' }).locator('annotation').first().textContent();
   const s = (tex ?? '').replace(/^q\s*=\s*/, '').replace(/\\,|\s/g, '');

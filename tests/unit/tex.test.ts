@@ -1,12 +1,13 @@
-// The live-equation typesetter (src/ui/tex.ts): the MathML it builds for each construct, its
-// errors for TeX outside the subset, and proof that the subset covers what every demo writes, over
-// the defaults, the presets and random valid parameters.
+// The site's typesetter (src/ui/tex.ts): the MathML it builds for each construct, its markup, its
+// errors for TeX outside the subset, and proof that the subset covers what the article and every
+// demo write (the demos over the defaults, the presets and random valid parameters).
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import type { AnyDemo } from '../../src/demos/contract.ts';
 import { loadAllDemos } from '../../src/demos/registry.ts';
 import { defaults, type ParamSpec, type ParamValue } from '../../src/params/schema.ts';
-import { parseTex, type MathNode } from '../../src/ui/tex.ts';
+import { expandIncludes, typesetTex } from '../../scripts/prerender.ts';
+import { parseTex, toMarkup, type MathNode } from '../../src/ui/tex.ts';
 
 /** A compact text form of a tree: tag(children), text in quotes, attributes in brackets. */
 function show(node: MathNode | string): string {
@@ -28,7 +29,39 @@ describe('tex → MathML', () => {
   it('letters, numbers and operators; a minus sign is a true minus', () => {
     expect(body('q_0 = -0.707 + 2x')).toBe('msub(mi("q") mn("0")) mo("=") mn("−0.707") mo("+") mn("2") mi("x")');
     // A sign after an operator or an open bracket is part of the number, or a prefix; else binary.
-    expect(body('(-1, -k) - 2')).toBe('mo("(") mn("−1") mo(",") mo[form=prefix]("−") mi("k") mo(")") mo("−") mn("2")');
+    expect(body('(-1, -k) - 2')).toBe('mo[stretchy=false]("(") mn("−1") mo(",") mo[form=prefix]("−") mi("k") mo[stretchy=false](")") mo("−") mn("2")');
+  });
+
+  it('brackets keep their size unless \\left … \\right or \\big say otherwise', () => {
+    expect(body('[x]')).toBe('mo[stretchy=false]("[") mi("x") mo[stretchy=false]("]")');
+    expect(body('\\lvert x \\rvert')).toBe('mo[stretchy=false form=prefix]("|") mi("x") mo[stretchy=false form=postfix]("|")');
+    expect(body('\\langle x \\rangle')).toBe('mo[stretchy=false form=prefix]("⟨") mi("x") mo[stretchy=false form=postfix]("⟩")');
+    expect(body('\\left( x \\right)')).toBe('mrow(mo[fence=true]("(") mi("x") mo[fence=true](")"))');
+    expect(body('\\big(')).toBe('mo[minsize=1.2em maxsize=1.2em stretchy=true]("(")');
+  });
+
+  it('letter styles are the Unicode mathematical letters; a number token is one digit as an argument', () => {
+    expect(body('M^{\\mathsf T}')).toBe('msup(mi("M") mi("𝖳"))');
+    expect(body('\\mathbb R \\mathbb H')).toBe('mi("ℝ") mi("ℍ")');
+    expect(body('\\mathit{mat}')).toBe('mi[mathvariant=normal]("𝑚𝑎𝑡")');
+    expect(body('\\mathit{h}')).toBe('mi("ℎ")');
+    expect(body('\\texttt{GL\\_MODELVIEW}')).toBe('mtext[class=tex-tt]("GL_MODELVIEW")');
+    expect(body('-\\tfrac12')).toBe('mo[form=prefix]("−") mstyle[displaystyle=false scriptlevel=1](mfrac(mn("1") mn("2")))');
+  });
+
+  it('\\underbrace puts its label under a stretched brace; \\tag gives the number, not a node', () => {
+    expect(body('\\underbrace{a+b}_{\\text{sum}}')).toBe(
+      'munder(munder[class=tex-underbrace accentunder=true](mrow(mi("a") mo("+") mi("b")) mo[stretchy=true]("⏟")) mtext("sum"))',
+    );
+    const tagged = parseTex('x = 1 \\tag{6}', true);
+    expect(tagged.tag).toBe('6');
+    expect(parseTex('x = 1', true).tag).toBeUndefined();
+  });
+
+  it('writes markup with every text and value escaped', () => {
+    expect(toMarkup(parseTex('\\text{<b>&"}').root)).toBe(
+      '<math class="tex"><semantics><mrow><mtext>&lt;b&gt;&amp;&quot;</mtext></mrow><annotation encoding="application/x-tex">\\text{&lt;b&gt;&amp;&quot;}</annotation></semantics></math>',
+    );
   });
 
   it('sub- and superscripts in either order, groups as one argument, primes', () => {
@@ -104,6 +137,16 @@ function texErrors(demo: AnyDemo, params: Record<string, ParamValue>): string[] 
     .readouts(params as never, out)
     .flatMap((r) => ('tex' in r ? parseTex(r.tex).errors.map((e) => `${e} in ${r.tex}`) : []));
 }
+
+describe('the article', () => {
+  it('typesets every equation of the article at build time, numbered ones with their number', () => {
+    const html = typesetTex(expandIncludes('<!-- include index.html -->', 'src').html);
+    expect(/\\\(|\\\[/.test(html), 'TeX left untypeset').toBe(false);
+    expect((html.match(/<math class="tex"/g) ?? []).length).toBeGreaterThan(600);
+    expect(html.match(/<span class="eq-tag">\(\d+\)<\/span>/g)).toEqual(['1', '4', '6', '7', '8'].map((n) => `<span class="eq-tag">(${n})</span>`));
+    expect(() => typesetTex('\\(\\foo\\)')).toThrow(/unknown command \\foo/);
+  });
+});
 
 describe('every demo’s live equations are inside the subset', async () => {
   const demos = await loadAllDemos();
