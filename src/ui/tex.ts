@@ -255,8 +255,10 @@ class Parser {
     if (name in OPERATORS) {
       if (!FENCE_COMMANDS.has(name)) return mo(OPERATORS[name]!);
       // \lvert and \rvert open and close (no space inside), where a bare | would be a relation.
-      const form = /^(l|lang)/.test(name) ? { form: 'prefix' } : /^(r|rang)/.test(name) ? { form: 'postfix' } : {};
-      return el('mo', [OPERATORS[name]!], { stretchy: 'false', ...form });
+      const attrs: Record<string, string> = { stretchy: 'false' };
+      if (/^l/.test(name)) attrs.form = 'prefix';
+      else if (/^r/.test(name)) attrs.form = 'postfix';
+      return el('mo', [OPERATORS[name]!], attrs);
     }
     if (name in SPACES) return space(SPACES[name]!);
     if (name === '\\') return el('mspace', [], { linebreak: 'newline' });

@@ -1,9 +1,9 @@
 // Accessibility: axe-core finds nothing on any page in either colour scheme (the article: in
-// budgets.spec.ts; reduced motion: in embedding.spec.ts, with the strict-CSP tour); the keyboard alone
+// budgets.spec.ts), served with a strict CSP to a reader who prefers reduced motion; the keyboard alone
 // reaches and changes a demo; canvases have text alternatives; phones get no sideways scroll,
 // 44-pixel controls, equations that scroll in their own box, and a swipe over a demo scrolls.
 import type { Page } from '@playwright/test';
-import { axe, DEMO_IDS, expect, scrollThrough, settle, test, waitForPane } from './fixtures.ts';
+import { axe, DEMO_IDS, expect, scrollThrough, settle, strictPolicy, test, waitForPane } from './fixtures.ts';
 
 /** axe on the page as it is, in the light scheme, and its colours again in the dark one. */
 async function axeBothSchemes(page: Page, what: string): Promise<void> {
@@ -13,32 +13,43 @@ async function axeBothSchemes(page: Page, what: string): Promise<void> {
   await axe(page, `${what} (dark)`, true);
 }
 
-// The article is checked by axe in budgets.spec.ts, in the same scroll-through as its budgets. The
-// embed pages in two halves, which run side by side.
+// Every page but the article (which budgets.spec.ts scrolls through, under the same policy): served
+// with the strict Content-Security-Policy to a reader who prefers reduced motion, in two halves that
+// run side by side: axe in both schemes, no policy violation, no request to another host.
 const HALF = Math.ceil(DEMO_IDS.length / 2);
-for (const [part, ids] of [
-  [1, DEMO_IDS.slice(0, HALF)],
-  [2, DEMO_IDS.slice(HALF)],
-] as const) {
-  test(`axe, both schemes: ${part === 1 ? "the instructors' page and" : "the embed page's list and"} embed pages ${part} of 2`, async ({ page }) => {
-    test.setTimeout(240_000);
-    if (part === 1) {
-      await page.goto('instructors.html');
-      await expect(page.locator('.catalogue-card').first()).toBeVisible();
-      await axeBothSchemes(page, "the instructors' page");
-    } else {
-      await page.goto('embed.html?demo=nothing-here');
-      await expect(page.locator('.demo-list li').first()).toBeVisible();
-      await axeBothSchemes(page, "the embed page's list of demos");
-    }
-    for (const id of ids) {
-      await page.goto(`embed.html?demo=${id}`);
-      await expect(page.locator('.demo--mounted')).toBeVisible();
-      await page.waitForTimeout(200);
-      await axeBothSchemes(page, `embed.html?demo=${id}`);
-    }
-  });
-}
+test.describe('with a strict CSP and reduced motion', () => {
+  test.use({ reducedMotion: 'reduce' });
+  for (const [part, ids] of [
+    [1, DEMO_IDS.slice(0, HALF)],
+    [2, DEMO_IDS.slice(HALF)],
+  ] as const) {
+    test(`axe in both schemes, no CSP violation, no other host: ${part === 1 ? "the instructors' page and" : "the embed page's list, the example course page and"} embed pages ${part} of 2`, async ({ page }) => {
+      test.setTimeout(240_000);
+      const policy = await strictPolicy(page);
+      if (part === 1) {
+        await page.goto(`${policy.base}instructors.html`);
+        await expect(page.locator('.catalogue-card').first()).toBeVisible();
+        const listed = await page.locator('.catalogue-card').evaluateAll((cards) => cards.map((c) => c.id.replace('catalogue-', '')));
+        expect(listed).toEqual([...DEMO_IDS]);
+        await axeBothSchemes(page, "the instructors' page");
+      } else {
+        await page.goto(`${policy.base}embed.html?demo=nothing-here`);
+        await expect(page.locator('.demo-list li').first()).toBeVisible();
+        await axeBothSchemes(page, "the embed page's list of demos");
+        await page.goto(`${policy.base}examples/course-page.html`);
+        await page.getByRole('button', { name: '45° about k' }).click();
+        await expect(page.locator('#out-frame-rotate')).toContainText('w =');
+      }
+      for (const id of ids) {
+        await page.goto(`${policy.base}embed.html?demo=${id}`);
+        await expect(page.locator('.demo--mounted')).toBeVisible();
+        await page.waitForTimeout(200);
+        await axeBothSchemes(page, `embed.html?demo=${id}`);
+      }
+      policy.expectClean();
+    });
+  }
+});
 
 test('keyboard alone: tab from the top of a demo to its angle control, change it with the arrows', async ({ page }) => {
   await page.goto('embed.html?demo=rotate-vector');

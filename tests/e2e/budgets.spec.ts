@@ -1,14 +1,15 @@
-// The whole article on the production build, scrolled through once, and everything measured on the
-// way: the weight budgets (printed every run), one WebGL2 context for every demo, a drawn pixel of
-// the expected colour, no draw while idle, nothing drawn out of sight, and axe in both colour
-// schemes. Budgets: JavaScript before the text and first equation ≤ 40 KB gzipped; all JavaScript
+// The whole article on the production build, served with the strict Content-Security-Policy to a
+// reader who prefers reduced motion, scrolled through once, and everything measured on the way: the
+// weight budgets (printed every run), one WebGL2 context for every demo, a drawn pixel of the
+// expected colour, nothing drawn while idle or on its own, nothing drawn out of sight, axe in both
+// colour schemes, zero policy violations and zero requests to other hosts. Budgets: JavaScript before the text and first equation ≤ 40 KB gzipped; all JavaScript
 // of the article ≤ 250 KB; the whole article as first loaded ≤ 500 KB (gzipped).
 import { readFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { axe, contexts, countNear, expect, hexToRgb, projectInTest, scrollThrough, shot, test, waitForPane, waitForQuiet } from './fixtures.ts';
+import { axe, contexts, countNear, expect, hexToRgb, projectInTest, scrollThrough, shot, strictPolicy, test, waitForPane, waitForQuiet } from './fixtures.ts';
 
 const DIST = resolve(process.env.E2E_DIST ?? 'dist');
 const KB = 1000;
@@ -27,8 +28,11 @@ test('JavaScript needed before the text and the first equation are on screen: at
   expect(total).toBeLessThanOrEqual(40 * KB);
 });
 
-test('the article scrolled through: weight within budget, one WebGL2 context, drawn pixels, idle and out-of-sight views draw nothing, axe in both schemes', async ({ page }) => {
+test.describe('with a strict CSP and reduced motion', () => {
+test.use({ reducedMotion: 'reduce' });
+test('the article scrolled through: weight within budget, one WebGL2 context, drawn pixels, idle and out-of-sight views draw nothing, axe in both schemes, no CSP violation, no other host', async ({ page }) => {
   test.setTimeout(300_000);
+  const policy = await strictPolicy(page);
   const bodies: { url: string; type: string; size: number }[] = [];
   const pending: Promise<void>[] = [];
   page.on('response', (r) => {
@@ -40,7 +44,8 @@ test('the article scrolled through: weight within budget, one WebGL2 context, dr
       ),
     );
   });
-  await page.goto('index.html');
+  const response = await page.goto(`${policy.base}index.html`);
+  expect(response?.headers()['content-security-policy']).toContain("script-src 'self'");
   await page.waitForLoadState('load');
   await Promise.all(pending);
   const atTop = bodies.filter((b) => b.type === 'script').map((b) => b.url.split('/').pop()!);
@@ -68,7 +73,8 @@ test('the article scrolled through: weight within budget, one WebGL2 context, dr
   const panes = await page.evaluate(() => window.__quaternionExplainer!.panes());
   expect(panes.length).toBeGreaterThan(0);
 
-  // Idle: two seconds, no frame, no draw call.
+  // Idle: two seconds, no frame, no draw call; nothing plays by itself.
+  expect(await page.locator('button[aria-pressed="true"].play-button').count()).toBe(0);
   await waitForQuiet(page);
   const a = await page.evaluate(() => window.__quaternionExplainer!.stats());
   await page.waitForTimeout(2000);
@@ -109,4 +115,6 @@ test('the article scrolled through: weight within budget, one WebGL2 context, dr
   await axe(page, 'the article (light)');
   await page.emulateMedia({ colorScheme: 'dark' });
   await axe(page, 'the article (dark)', true);
+  policy.expectClean();
+});
 });

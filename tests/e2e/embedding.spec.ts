@@ -1,12 +1,13 @@
 // For course pages and offline use: the embed dialog's snippet, the host-page API, the single file
-// from disk, no request to other hosts, a sub-folder, and a strict Content-Security-Policy.
+// from disk, and a sub-folder. Every page under a strict Content-Security-Policy, with no request to
+// other hosts: budgets.spec.ts (the article) and a11y.spec.ts (every other page).
 import { existsSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import type { Frame, Page } from '@playwright/test';
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countNear, cspBase, DEMO_IDS, expect, hexToRgb, projectInTest, scrollThrough, settle, shot, subfolderBase, test, waitForPane, waitForQuiet } from './fixtures.ts';
+import { countNear, expect, hexToRgb, projectInTest, settle, shot, subfolderBase, test, waitForPane } from './fixtures.ts';
 
 const ORANGE = hexToRgb(LIGHT.output);
 const PREFIX = 'quaternion-explainer:';
@@ -217,58 +218,4 @@ test('the site works from a sub-folder of a course site', async ({ page }) => {
   await page.goto(`${base}instructors.html`);
   await expect(page.locator('.catalogue-card').first()).toBeVisible();
   expect(failed).toEqual([]);
-});
-
-test.describe('every page, served with a strict Content-Security-Policy, to a reader who prefers reduced motion', () => {
-  test.use({ reducedMotion: 'reduce' });
-
-  test('zero CSP violations, zero requests to any other host, and nothing animates on its own', async ({ page }) => {
-    test.setTimeout(300_000);
-    const base = cspBase(test.info().project.use.baseURL);
-    const own = new URL(base).host;
-    const foreign: string[] = [];
-    await page.context().route('**/*', (route) => {
-      const url = new URL(route.request().url());
-      if (url.protocol === 'data:' || url.protocol === 'blob:' || url.host === own) return route.continue();
-      foreign.push(url.href);
-      return route.abort();
-    });
-    await page.addInitScript(() => {
-      const w = window as unknown as { __violations: string[] };
-      w.__violations = [];
-      document.addEventListener('securitypolicyviolation', (e) => w.__violations.push(`${e.violatedDirective} ${e.blockedURI}`));
-    });
-    const violations: string[] = [];
-    const collect = async (): Promise<void> => {
-      violations.push(...(await page.evaluate(() => (window as unknown as { __violations: string[] }).__violations)));
-    };
-    const response = await page.goto(`${base}index.html`);
-    expect(response?.headers()['content-security-policy']).toContain("script-src 'self'");
-    await scrollThrough(page);
-    // Reduced motion: with every demo mounted, no frame is drawn and nothing plays.
-    await page.evaluate(() => window.scrollTo(0, 0));
-    await waitForQuiet(page);
-    const a = await page.evaluate(() => window.__quaternionExplainer!.stats());
-    await page.waitForTimeout(1500);
-    const b = await page.evaluate(() => window.__quaternionExplainer!.stats());
-    expect(b.frames - a.frames, 'frames drawn with reduced motion, untouched').toBe(0);
-    expect(await page.locator('button[aria-pressed="true"].play-button').count()).toBe(0);
-    await collect();
-    await page.goto(`${base}instructors.html`);
-    await expect(page.locator('.catalogue-card').first()).toBeVisible();
-    await collect();
-    const ids = await page.locator('.catalogue-card').evaluateAll((cards) => cards.map((c) => c.id.replace('catalogue-', '')));
-    expect(ids.length).toBe(DEMO_IDS.length);
-    for (const id of ids) {
-      await page.goto(`${base}embed.html?demo=${id}`);
-      await expect(page.locator('.demo--mounted')).toBeVisible();
-      await collect();
-    }
-    await page.goto(`${base}examples/course-page.html`);
-    await page.getByRole('button', { name: '45° about k' }).click();
-    await expect(page.locator('#out-frame-rotate')).toContainText('w =');
-    await collect();
-    expect(violations).toEqual([]);
-    expect(foreign).toEqual([]);
-  });
 });

@@ -44,35 +44,37 @@ test(`hostile URL values and postMessage payloads, demos ${part} of 2: no error,
   await page.route('**/__fault-host.html', (route) =>
     route.fulfill({ contentType: 'text/html', body: '<!doctype html><html lang="en"><title>host</title><body><iframe id="f" title="demo" width="900" height="700"></iframe></body></html>' }),
   );
+  // The parameters' names, as the instructors' page lists them (each demo's schema, generated).
+  await page.goto('instructors.html');
+  await expect(page.locator('.catalogue-card').first()).toBeVisible();
+  const namesOf = Object.fromEntries(
+    await Promise.all(ids.map(async (id) => [id, await page.locator(`#catalogue-${id} .param-table tbody th code`).allTextContents()] as const)),
+  );
   await page.goto('__fault-host.html');
-  for (const id of ids) {
-    await page.evaluate((src) => {
+  const load = (src: string): Promise<void> =>
+    page.evaluate((s) => {
       const f = document.getElementById('f') as HTMLIFrameElement;
       return new Promise<void>((resolve) => {
         f.onload = () => resolve();
-        f.src = src;
+        f.src = s;
       });
-    }, `embed.html?demo=${id}`);
-    await page.frame({ url: /embed\.html/ })!.waitForSelector('.demo--mounted');
-    const schema = (await page.frame({ url: /embed\.html/ })!.evaluate((d) => window.__quaternionExplainerDemos!.schema(d), id)) as Schema;
-    const names = schema.map((p) => p.name);
+    }, src);
+  for (const id of ids) {
+    const names = namesOf[id]!;
+    expect(names.length, `${id}: parameters listed`).toBeGreaterThan(0);
     // A few links with every parameter hostile at once…
     const links = fc.sample(fc.tuple(...names.map(() => hostileString)), { numRuns: 2, seed: 42 });
     for (const values of links) {
       const search = new URLSearchParams({ demo: id });
       names.forEach((n, i) => search.set(n, values[i]!));
-      await page.evaluate((src) => {
-        const f = document.getElementById('f') as HTMLIFrameElement;
-        return new Promise<void>((resolve) => {
-          f.onload = () => resolve();
-          f.src = src;
-        });
-      }, `embed.html?${search}`);
+      await load(`embed.html?${search}`);
       const frame = page.frame({ url: /embed\.html/ })!;
       await frame.waitForSelector('.demo--mounted');
       await assertUnharmed(page, `${id}: host page`);
       await expect.poll(() => frame.evaluate(() => document.querySelectorAll('img, script:not([src]), svg[onload], [onerror]').length)).toBe(0);
     }
+    const schema = (await page.frame({ url: /embed\.html/ })!.evaluate((d) => window.__quaternionExplainerDemos!.schema(d), id)) as Schema;
+    expect(schema.map((p) => p.name)).toEqual(names);
     // …then a few hundred hostile messages into the same frame.
     const messages = fc.sample(
       fc.oneof(

@@ -104,10 +104,42 @@ export function cspBase(baseURL: string | undefined): string {
   return `http://127.0.0.1:${Number(u.port) + 6}/`;
 }
 
+/**
+ * Serves `page` from the strict-CSP server from now on: returns that server's address and a check
+ * that no page broke the policy and that nothing was asked of another host (every such request is
+ * blocked and counted). Violations are reported as they happen, so navigating loses none.
+ */
+export async function strictPolicy(page: Page): Promise<{ base: string; expectClean(): void }> {
+  const base = cspBase(test.info().project.use.baseURL);
+  const own = new URL(base).host;
+  const foreign: string[] = [];
+  const violations: string[] = [];
+  await page.context().route('**/*', (route) => {
+    const url = new URL(route.request().url());
+    if (url.protocol === 'data:' || url.protocol === 'blob:' || url.host === own) return route.continue();
+    foreign.push(url.href);
+    return route.abort();
+  });
+  await page.exposeFunction('__reportViolation', (v: string) => void violations.push(v));
+  await page.addInitScript(() => {
+    const report = (window as unknown as { __reportViolation: (v: string) => void }).__reportViolation;
+    document.addEventListener('securitypolicyviolation', (e) => report(`${location.pathname}: ${e.violatedDirective} ${e.blockedURI}`));
+  });
+  return {
+    base,
+    expectClean() {
+      expect(violations, 'Content-Security-Policy violations').toEqual([]);
+      expect(foreign, 'requests to other hosts').toEqual([]);
+    },
+  };
+}
+
 /** Scrolls a page top to bottom so that every demo on it mounts. */
 export async function scrollThrough(page: Page): Promise<void> {
-  // The page grows as demos mount, so read its height on every step.
-  for (let y = 0; y <= (await page.evaluate(() => document.documentElement.scrollHeight)); y += 600) {
+  // The page grows as demos mount, so read its height on every step. A demo mounts when it comes
+  // within 400 px of the screen, so steps of a screen and 300 px leave none out.
+  const step = (await page.evaluate(() => innerHeight)) + 300;
+  for (let y = 0; y <= (await page.evaluate(() => document.documentElement.scrollHeight)); y += step) {
     await page.evaluate((top) => window.scrollTo(0, top), y);
     await settle(page);
   }
