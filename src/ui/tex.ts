@@ -207,6 +207,7 @@ class Parser {
     let base = this.primary();
     let sub: MathNode | undefined;
     let sup: MathNode | undefined;
+    let primes = '';
     for (;;) {
       const t = this.peek();
       if (t?.kind === 'char' && t.value === '^' && !sup) {
@@ -217,15 +218,18 @@ class Parser {
         sub = this.argument();
       } else if (t?.kind === 'char' && t.value === "'") {
         this.next();
-        sup = sup ? row([sup, mo('′')]) : mo('′');
+        primes += '′';
       } else break;
     }
+    // The font's prime already sits high (a script-size prime would need its ssty glyphs): after
+    // the base at full size, unless there is a superscript too.
+    if (primes && sup) sup = row([mo(primes), sup]);
     // \underbrace{…}_{label}: the label goes under the brace.
     if (base.attrs?.class === 'tex-underbrace' && sub && !sup) return el('munder', [base, sub]);
     if (sub && sup) base = el('msubsup', [base, sub, sup]);
     else if (sub) base = el('msub', [base, sub]);
     else if (sup) base = el('msup', [base, sup]);
-    return base;
+    return primes && !sup ? el('mrow', [base, el('mo', [primes], { lspace: '0', rspace: '0' })]) : base;
   }
 
   private primary(): MathNode {
@@ -263,8 +267,8 @@ class Parser {
     if (name in SPACES) return space(SPACES[name]!);
     if (name === '\\') return el('mspace', [], { linebreak: 'newline' });
     if (name === '_' || name === '#' || name === '%' || name === '&' || name === '$') return mo(name);
-    if (FUNCTIONS.has(name)) return fn(name);
-    if (name === 'operatorname') return fn(this.rawGroup());
+    if (FUNCTIONS.has(name)) return this.fn(name);
+    if (name === 'operatorname') return this.fn(this.rawGroup());
     if (name === 'text') return el('mtext', [this.rawGroup()]);
     if (name in LETTER_STYLES) {
       const text = styledLetters(this.rawGroup(), name);
@@ -294,6 +298,14 @@ class Parser {
     if (name === 'begin') return this.environment();
     this.errors.push(`unknown command \\${name}`);
     return el('merror', [el('mtext', [`\\${name}`])]);
+  }
+
+  /** A function's name, and TeX's thin space before its argument unless a bracket follows. */
+  private fn(name: string): MathNode {
+    const t = this.peek();
+    const bracket = (t?.kind === 'char' && (t.value === '(' || t.value === '[')) || (t?.kind === 'cmd' && /^(left|big|Big|bigl)$/.test(t.value));
+    const apply = bracket ? el('mo', ['\u2061']) : el('mo', ['\u2061'], { rspace: '0.1667em' });
+    return el('mrow', [el('mi', [name], { mathvariant: 'normal' }), apply]);
   }
 
   private fenced(): MathNode {
@@ -369,10 +381,6 @@ function mi(text: string): MathNode {
 
 function mo(text: string): MathNode {
   return el('mo', [text]);
-}
-
-function fn(name: string): MathNode {
-  return el('mrow', [el('mi', [name], { mathvariant: 'normal' }), el('mo', ['\u2061'])]);
 }
 
 function space(width: string): MathNode {

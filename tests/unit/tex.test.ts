@@ -67,7 +67,8 @@ describe('tex → MathML', () => {
   it('sub- and superscripts in either order, groups as one argument, primes', () => {
     expect(body('x_1^2')).toBe('msubsup(mi("x") mn("1") mn("2"))');
     expect(body('x^{2}_{ab}')).toBe('msubsup(mi("x") mrow(mi("a") mi("b")) mn("2"))');
-    expect(body("v'")).toBe('msup(mi("v") mo("′"))');
+    expect(body("v'")).toBe('mrow(mi("v") mo[lspace=0 rspace=0]("′"))');
+    expect(body("v''^2")).toBe('msup(mi("v") mrow(mo("′′") mn("2")))');
     expect(body('Q^{-1}')).toBe('msup(mi("Q") mn("−1"))');
   });
 
@@ -77,7 +78,8 @@ describe('tex → MathML', () => {
     expect(body('\\sqrt{2}')).toBe('msqrt(mn("2"))');
     expect(body('\\vec v')).toBe('mover[accent=true](mi("v") mo[stretchy=false class=tex-vec]("→"))');
     expect(body('\\hat u')).toBe('mover[accent=true](mi("u") mo[stretchy=false class=tex-hat]("^"))');
-    expect(body('\\cos\\theta')).toBe('mrow(mi[mathvariant=normal]("cos") mo("\u2061")) mi("θ")');
+    expect(body('\\cos\\theta')).toBe('mrow(mi[mathvariant=normal]("cos") mo[rspace=0.1667em]("\u2061")) mi("θ")');
+    expect(body('\\sin(x)')).toBe('mrow(mi[mathvariant=normal]("sin") mo("\u2061")) mo[stretchy=false]("(") mi("x") mo[stretchy=false](")")');
     expect(body('\\text{not a vector}')).toBe('mtext("not a vector")');
     expect(body('\\Omega\\,\\omega')).toBe('mi[mathvariant=normal]("Ω") mspace[width=0.1667em]() mi("ω")');
     expect(body('a \\ne b')).toBe('mi("a") mo("≠") mi("b")');
