@@ -137,7 +137,7 @@ class Parser {
     const t = this.peek();
     if (t?.kind === 'num') {
       this.next();
-      return el('mn', [symbol + t.value]);
+      return this.atom(el('mn', [symbol + t.value]));
     }
     return el('mo', [symbol], { form: 'prefix' });
   }
@@ -203,8 +203,9 @@ class Parser {
     if (!(t && t.value === value)) this.errors.push(`expected ${value}`);
   }
 
-  private atom(): MathNode {
-    let base = this.primary();
+  /** A base (the next primary, unless given) and its sub- and superscripts and primes. */
+  private atom(first?: MathNode): MathNode {
+    let base = first ?? this.primary();
     let sub: MathNode | undefined;
     let sup: MathNode | undefined;
     let primes = '';
@@ -244,7 +245,7 @@ class Parser {
       if (/[a-zA-Z]/.test(t.value)) return mi(t.value);
       if (t.value === '-') return mo('−');
       if (t.value === '~') return space('0.3333em');
-      if (t.value === '&' || t.value === '}') {
+      if (t.value === '&' || t.value === '}' || t.value === '^' || t.value === '_') {
         this.errors.push(`unexpected ${t.value}`);
         return el('merror', [el('mtext', [t.value])]);
       }
@@ -269,7 +270,8 @@ class Parser {
     if (name === '_' || name === '#' || name === '%' || name === '&' || name === '$') return mo(name);
     if (FUNCTIONS.has(name)) return this.fn(name);
     if (name === 'operatorname') return this.fn(this.rawGroup());
-    if (name === 'text') return el('mtext', [this.rawGroup()]);
+    // MathML trims a token's outer spaces, TeX's \text keeps them: no-break spaces keep them.
+    if (name === 'text') return el('mtext', [this.rawGroup().replace(/^ +| +$/g, (m) => '\u00a0'.repeat(m.length))]);
     if (name in LETTER_STYLES) {
       const text = styledLetters(this.rawGroup(), name);
       return [...text].length === 1 ? el('mi', [text]) : el('mi', [text], { mathvariant: 'normal' });

@@ -70,6 +70,8 @@ describe('tex → MathML', () => {
     expect(body("v'")).toBe('mrow(mi("v") mo[lspace=0 rspace=0]("′"))');
     expect(body("v''^2")).toBe('msup(mi("v") mrow(mo("′′") mn("2")))');
     expect(body('Q^{-1}')).toBe('msup(mi("Q") mn("−1"))');
+    // A signed number takes its scripts as any base does.
+    expect(body('(-60^\\circ)')).toBe('mo[stretchy=false]("(") msup(mn("−60") mo("∘")) mo[stretchy=false](")")');
   });
 
   it('fractions, roots, accents, functions and text', () => {
@@ -81,6 +83,7 @@ describe('tex → MathML', () => {
     expect(body('\\cos\\theta')).toBe('mrow(mi[mathvariant=normal]("cos") mo[rspace=0.1667em]("\u2061")) mi("θ")');
     expect(body('\\sin(x)')).toBe('mrow(mi[mathvariant=normal]("sin") mo("\u2061")) mo[stretchy=false]("(") mi("x") mo[stretchy=false](")")');
     expect(body('\\text{not a vector}')).toBe('mtext("not a vector")');
+    expect(body('\\text{use }B')).toBe('mtext("use\u00a0") mi("B")');
     expect(body('\\Omega\\,\\omega')).toBe('mi[mathvariant=normal]("Ω") mspace[width=0.1667em]() mi("ω")');
     expect(body('a \\ne b')).toBe('mi("a") mo("≠") mi("b")');
   });
@@ -106,6 +109,7 @@ describe('tex → MathML', () => {
     expect(parseTex('\\begin{cases} a \\end{cases}').errors).toEqual(['unknown environment cases']);
     expect(parseTex('{a').errors).toEqual(['expected }']);
     expect(parseTex('a}b').errors).toEqual(['unexpected }']);
+    expect(parseTex('^2').errors).toEqual(['unexpected ^']);
     expect(parseTex('\\frac{a}').errors).toEqual(['missing argument']);
     expect(parseTex('\\begin{bmatrix} 1 \\end{pmatrix}').errors).toEqual(['\\begin{bmatrix} ended by another environment']);
     // Markup in the input stays text.
