@@ -19,7 +19,7 @@ export interface MathNode {
 export interface ParsedTex {
   readonly root: MathNode;
   readonly errors: readonly string[];
-  /** The equation's number from \\tag{…}, set beside a display equation by its page. */
+  /** The equation's number from \tag{…}, set beside a display equation by its page. */
   readonly tag?: string;
 }
 
@@ -41,7 +41,7 @@ const OPERATORS: Record<string, string> = {
   dots: '…', ldots: '…', cdots: '⋯', infty: '∞', partial: '∂', perp: '⊥', '|': '‖',
 };
 
-/** The brackets among them, which keep their size unless \\left, \\right or \\big ask otherwise. */
+/** The brackets among them, which keep their size unless \left, \right or \big ask otherwise. */
 const FENCE_COMMANDS = new Set(['lvert', 'rvert', 'vert', 'lVert', 'rVert', '{', '}', 'langle', 'rangle', '|']);
 
 const FUNCTIONS = new Set(['sin', 'cos', 'tan', 'max', 'min', 'det', 'arccos', 'arcsin', 'arctan', 'exp', 'log', 'ln', 'sgn']);
@@ -61,14 +61,14 @@ const LETTER_STYLES: Record<string, { upper: number; lower: number; holes: Recor
 };
 
 /** `text` in a letter style: A–Z and a–z mapped, anything else kept. */
-export function styledLetters(text: string, style: string): string {
+function styledLetters(text: string, style: string): string {
   const s = LETTER_STYLES[style]!;
   return [...text]
     .map((c) => s.holes[c] ?? (/[A-Z]/.test(c) ? String.fromCodePoint(s.upper + c.charCodeAt(0) - 65) : /[a-z]/.test(c) ? String.fromCodePoint(s.lower + c.charCodeAt(0) - 97) : c))
     .join('');
 }
 
-/** The matrix environments, with their fences drawn by CSS (no font needs a MATH table). */
+/** The matrix environments, with their fences drawn by CSS (one look, whatever the font has). */
 const MATRICES: Record<string, string> = { matrix: 'tex-matrix', pmatrix: 'tex-pmatrix', bmatrix: 'tex-bmatrix', vmatrix: 'tex-vmatrix' };
 
 type Token = { kind: 'cmd' | 'char' | 'num' | 'space'; value: string };
@@ -249,7 +249,9 @@ class Parser {
         this.errors.push(`unexpected ${t.value}`);
         return el('merror', [el('mtext', [t.value])]);
       }
-      // A bracket as typed keeps its size (TeX's rule; MathML would stretch it to the row).
+      // A bracket as typed keeps its size (TeX's rule; MathML would stretch it to the row); a bare
+      // | or / is an ordinary symbol in TeX, where MathML would space it as a relation.
+      if (t.value === '|' || t.value === '/') return el('mo', [t.value], { stretchy: 'false', lspace: '0', rspace: '0' });
       return FENCES.has(t.value) ? el('mo', [t.value], { stretchy: 'false' }) : mo(t.value);
     }
     return this.command(t.value);
@@ -360,7 +362,7 @@ class Parser {
   }
 }
 
-const FENCES = new Set(['(', ')', '[', ']', '|', '/']);
+const FENCES = new Set(['(', ')', '[', ']']);
 const CLOSING = new Set([')', ']', '|', '}', '⟩', '‖', '′']);
 
 /** True when a + or − would be a sign, not a binary operator: nothing before it but spaces or an operator. */

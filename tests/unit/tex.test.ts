@@ -34,6 +34,7 @@ describe('tex → MathML', () => {
 
   it('brackets keep their size unless \\left … \\right or \\big say otherwise', () => {
     expect(body('[x]')).toBe('mo[stretchy=false]("[") mi("x") mo[stretchy=false]("]")');
+    expect(body('|z|')).toBe('mo[stretchy=false lspace=0 rspace=0]("|") mi("z") mo[stretchy=false lspace=0 rspace=0]("|")');
     expect(body('\\lvert x \\rvert')).toBe('mo[stretchy=false form=prefix]("|") mi("x") mo[stretchy=false form=postfix]("|")');
     expect(body('\\langle x \\rangle')).toBe('mo[stretchy=false form=prefix]("⟨") mi("x") mo[stretchy=false form=postfix]("⟩")');
     expect(body('\\left( x \\right)')).toBe('mrow(mo[fence=true]("(") mi("x") mo[fence=true](")"))');
