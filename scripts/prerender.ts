@@ -37,17 +37,25 @@ function typesetOne(tex: string, display: boolean): string {
   return tag === undefined ? `<div class="eq">${math}</div>` : `<div class="eq eq--tagged">${math}<span class="eq-tag">(${tag})</span></div>`;
 }
 
-/** Typesets \( \) and \[ \] outside <script>, <style>, <code> and <pre>. Throws on a TeX error. */
-export function typesetTex(html: string): string {
+/**
+ * Replaces each \( … \) and \[ … \] outside <script>, <style>, <code> and <pre> by what `f`
+ * makes of its TeX (entities decoded) and whether it is a display equation.
+ */
+export function replaceTex(html: string, f: (tex: string, display: boolean) => string): string {
   const parts = html.split(/(<script[\s\S]*?<\/script>|<style[\s\S]*?<\/style>|<pre[\s\S]*?<\/pre>|<code[\s\S]*?<\/code>)/);
   return parts
     .map((part, i) => {
       if (i % 2 === 1) return part;
       return part
-        .replace(/\\\[([\s\S]+?)\\\]/g, (_m, tex: string) => typesetOne(decodeEntities(tex.trim()), true))
-        .replace(/\\\(([\s\S]+?)\\\)/g, (_m, tex: string) => typesetOne(decodeEntities(tex.trim()), false));
+        .replace(/\\\[([\s\S]+?)\\\]/g, (_m, tex: string) => f(decodeEntities(tex.trim()), true))
+        .replace(/\\\(([\s\S]+?)\\\)/g, (_m, tex: string) => f(decodeEntities(tex.trim()), false));
     })
     .join('');
+}
+
+/** Typesets the page's TeX. Throws on a TeX error. */
+export function typesetTex(html: string): string {
+  return replaceTex(html, typesetOne);
 }
 
 export function prerender(srcRoot: string): Plugin {

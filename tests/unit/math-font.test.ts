@@ -5,7 +5,7 @@
 import { readFileSync } from 'node:fs';
 import { brotliDecompressSync } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
-import { expandIncludes, typesetTex } from '../../scripts/prerender.ts';
+import { expandIncludes, replaceTex } from '../../scripts/prerender.ts';
 import { loadAllDemos } from '../../src/demos/registry.ts';
 import { defaults, type ParamValue } from '../../src/params/schema.ts';
 import { parseTex, type MathNode } from '../../src/ui/tex.ts';
@@ -95,13 +95,13 @@ describe('the math font', () => {
   });
 
   it('has every character of the article’s equations', () => {
-    const html = typesetTex(expandIncludes('<!-- include index.html -->', 'src').html);
     const chars = new Set<string>();
-    for (const m of html.matchAll(/<annotation encoding="application\/x-tex">([\s\S]*?)<\/annotation>/g)) {
-      const tex = m[1]!.replace(/&lt;/g, '<').replace(/&gt;/g, '>').replace(/&quot;/g, '"').replace(/&amp;/g, '&');
-      shown(parseTex(tex).root, chars);
-    }
-    for (const m of html.matchAll(/<span class="eq-tag">([^<]*)<\/span>/g)) for (const c of m[1]!) chars.add(c);
+    replaceTex(expandIncludes('<!-- include index.html -->', 'src').html, (tex, display) => {
+      const { root, tag } = parseTex(tex, display);
+      shown(root, chars);
+      for (const c of tag === undefined ? '' : `(${tag})`) chars.add(c);
+      return '';
+    });
     expect(chars.size).toBeGreaterThan(50);
     expect(missing(chars)).toEqual([]);
   });
