@@ -13,7 +13,7 @@ const port = 4390;
 const server = spawn('node', ['scripts/serve.mjs', '--dir', 'dist', '--port', String(port)], { env: { ...process.env, PORT: String(port) }, stdio: 'ignore' });
 await new Promise((r) => setTimeout(r, 800));
 
-const chromium = findChromium();
+const chromium = findChromium({ full: true });
 if (!chromium) {
   console.error('audit: no Chromium found (run node scripts/ensure-browser.mjs)');
   process.exit(1);

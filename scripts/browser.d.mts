@@ -1,2 +1,2 @@
 export const CHROMIUM_FLAGS: string[];
-export function findChromium(): { path: string; source: string } | null;
+export function findChromium(options?: { full?: boolean }): { path: string; source: string; shell: boolean } | null;

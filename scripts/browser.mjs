@@ -1,5 +1,8 @@
 // Finds a Chromium for the browser tests, and says which flags it needs here.
-// Order: $CHROMIUM_PATH, Playwright's own cache, then the usual system names.
+// Order: $CHROMIUM_PATH, Playwright's own cache, then the usual system names; a headless shell
+// (Chromium without its browser UI, which Playwright itself uses for headless runs) before a full
+// Chromium. Measured here (six page loads, 2 cores): the full Chromium spends 32 s of CPU, 8 of them
+// in the address bar's popup page that it preloads for every window; the shell 18 s.
 import { existsSync, readdirSync } from 'node:fs';
 import { homedir } from 'node:os';
 import { join } from 'node:path';
@@ -16,6 +19,8 @@ export const CHROMIUM_FLAGS = [
   '--ignore-gpu-blocklist',
 ];
 
+const SYSTEM_SHELLS = ['/usr/lib/chromium/chromium-headless-shell', '/usr/bin/chromium-headless-shell'];
+
 const SYSTEM_NAMES = [
   '/usr/bin/chromium',
   '/usr/bin/chromium-browser',
@@ -28,28 +33,35 @@ const SYSTEM_NAMES = [
   '/Applications/Google Chrome.app/Contents/MacOS/Google Chrome',
 ];
 
-function playwrightCacheBrowsers() {
+/** Playwright's downloads of one kind ('chromium' or 'chromium_headless_shell'), newest first. */
+function playwrightCache(kind) {
   const root = process.env.PLAYWRIGHT_BROWSERS_PATH || join(homedir(), '.cache', 'ms-playwright');
   if (!existsSync(root)) return [];
+  const files =
+    kind === 'chromium'
+      ? [['chrome-linux64', 'chrome'], ['chrome-linux', 'chrome'], ['chrome-mac', 'Chromium.app', 'Contents', 'MacOS', 'Chromium']]
+      : [['chrome-headless-shell-linux64', 'chrome-headless-shell'], ['chrome-linux', 'headless_shell'], ['chrome-headless-shell-mac-x64', 'chrome-headless-shell'], ['chrome-headless-shell-mac-arm64', 'chrome-headless-shell']];
   return readdirSync(root)
-    .filter((d) => /^chromium-\d+$/.test(d))
-    .sort()
-    .reverse()
-    .flatMap((d) => [
-      join(root, d, 'chrome-linux64', 'chrome'),
-      join(root, d, 'chrome-linux', 'chrome'),
-      join(root, d, 'chrome-mac', 'Chromium.app', 'Contents', 'MacOS', 'Chromium'),
-    ]);
+    .filter((d) => new RegExp(`^${kind}-\\d+$`).test(d))
+    .sort((a, b) => Number(b.split('-').pop()) - Number(a.split('-').pop()))
+    .flatMap((d) => files.map((f) => join(root, d, ...f)));
 }
 
-/** The first Chromium found, as { path, source }, or null. */
-export function findChromium() {
+/**
+ * The first Chromium found, as { path, source, shell }, or null: a headless shell first unless
+ * `full` is asked for (Lighthouse measures the browser readers use).
+ */
+export function findChromium({ full = false } = {}) {
   const fromEnv = process.env.CHROMIUM_PATH;
   if (fromEnv) {
-    if (existsSync(fromEnv)) return { path: fromEnv, source: 'CHROMIUM_PATH' };
+    if (existsSync(fromEnv)) return { path: fromEnv, source: 'CHROMIUM_PATH', shell: /headless.shell/.test(fromEnv) };
     throw new Error(`CHROMIUM_PATH is set to ${fromEnv}, but no file is there.`);
   }
-  for (const p of playwrightCacheBrowsers()) if (existsSync(p)) return { path: p, source: "Playwright's cache" };
-  for (const p of SYSTEM_NAMES) if (existsSync(p)) return { path: p, source: 'the system' };
+  const candidates = [
+    ...(full ? [] : [...playwrightCache('chromium_headless_shell').map((p) => [p, "Playwright's cache", true]), ...SYSTEM_SHELLS.map((p) => [p, 'the system', true])]),
+    ...playwrightCache('chromium').map((p) => [p, "Playwright's cache", false]),
+    ...SYSTEM_NAMES.map((p) => [p, 'the system', false]),
+  ];
+  for (const [path, source, shell] of candidates) if (existsSync(path)) return { path, source, shell };
   return null;
 }
