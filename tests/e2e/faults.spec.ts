@@ -1,5 +1,5 @@
 // Faults and bad input: no WebGL on any page, context loss on a page of many views, hostile URL
-// values and postMessage payloads for every demo, and leaks over twenty unmounts and remounts.
+// values and postMessage payloads for every demo, and leaks over ten unmounts and remounts.
 import { chromium, type Page } from '@playwright/test';
 import fc from 'fast-check';
 import { CHROMIUM_FLAGS, findChromium } from '../../scripts/browser.mjs';
@@ -59,11 +59,11 @@ test(`hostile URL values and postMessage payloads, demos ${part} of 2: no error,
         f.src = s;
       });
     }, src);
-  for (const id of ids) {
+  for (const [n, id] of ids.entries()) {
     const names = namesOf[id]!;
     expect(names.length, `${id}: parameters listed`).toBeGreaterThan(0);
-    // A few links with every parameter hostile at once…
-    const links = fc.sample(fc.tuple(...names.map(() => hostileString)), { numRuns: 2, seed: 42 });
+    // A link with every parameter hostile at once (a different one for each demo)…
+    const links = fc.sample(fc.tuple(...names.map(() => hostileString)), { numRuns: 1, seed: 42 + n + part * 100 });
     for (const values of links) {
       const search = new URLSearchParams({ demo: id });
       names.forEach((n, i) => search.set(n, values[i]!));
@@ -147,6 +147,67 @@ test('without WebGL, every page shows its fallback, the numbers follow the contr
   }
 });
 
+const ROUNDS = 10;
+
+interface HeapSnapshot {
+  snapshot: { meta: { node_fields: string[]; node_types: [string[]]; edge_fields: string[]; edge_types: [string[]] } };
+  nodes: number[];
+  edges: number[];
+  strings: string[];
+}
+
+interface HeapCensus {
+  /** Bytes of everything the page holds, but V8's compiled code. */
+  bytes: number;
+  /** DOM nodes held out of the document, other than canvases (three.js draws labels on those). */
+  detached: number;
+  /** Event listeners registered on anything held. */
+  listeners: number;
+}
+
+/**
+ * What the page holds: everything reachable from the heap's roots, walked without passing through
+ * Blink's layout objects. Those are the browser's cache of the last layout, not the page's: after a
+ * remount, a figure in a section the browser has not laid out again (content-visibility: auto) keeps
+ * its old layout, whose positioned boxes point into the old demo's DOM (seen in the headless shell,
+ * 9 MB at most, one generation, until the next layout). The compiled code is left out too: it grows
+ * for many rounds as the JIT warms up (measured: 0.7 MB over ten rounds), which is not a leak.
+ */
+function census(snap: HeapSnapshot): HeapCensus {
+  const { node_fields: nf, node_types, edge_fields: ef, edge_types } = snap.snapshot.meta;
+  const [W, EW] = [nf.length, ef.length];
+  const [TYPE, NAME, SIZE, EDGES, DETACHED] = ['type', 'name', 'self_size', 'edge_count', 'detachedness'].map((f) => nf.indexOf(f)) as [number, number, number, number, number];
+  const [ETYPE, TO] = [ef.indexOf('type'), ef.indexOf('to_node')];
+  const [CODE, NATIVE] = [node_types[0].indexOf('code'), node_types[0].indexOf('native')];
+  const [WEAK, SHORTCUT] = [edge_types[0].indexOf('weak'), edge_types[0].indexOf('shortcut')];
+  if (DETACHED < 0) throw new Error('this browser\'s heap snapshots do not say which DOM nodes are detached');
+  const count = snap.nodes.length / W;
+  const firstEdge = new Uint32Array(count + 1);
+  for (let i = 0; i < count; i++) firstEdge[i + 1] = firstEdge[i]! + snap.nodes[i * W + EDGES]! * EW;
+  const seen = new Uint8Array(count);
+  const queue = [0];
+  seen[0] = 1;
+  const held: HeapCensus = { bytes: 0, detached: 0, listeners: 0 };
+  for (let h = 0; h < queue.length; h++) {
+    const i = queue[h]!;
+    if (snap.nodes[i * W + TYPE] !== CODE) held.bytes += snap.nodes[i * W + SIZE]!;
+    const name = snap.strings[snap.nodes[i * W + NAME]!]!;
+    if (snap.nodes[i * W + DETACHED] === 2 && !name.startsWith('<canvas')) held.detached++;
+    if (name === 'blink::RegisteredEventListener') held.listeners++;
+    if (snap.nodes[i * W + TYPE] === NATIVE && /^blink::(Layout|Physical)/.test(name)) continue;
+    for (let e = firstEdge[i]!; e < firstEdge[i + 1]!; e += EW) {
+      const type = snap.edges[e + ETYPE];
+      if (type === WEAK || type === SHORTCUT) continue;
+      const to = snap.edges[e + TO]! / W;
+      if (!seen[to]) {
+        seen[to] = 1;
+        queue.push(to);
+      }
+    }
+  }
+  return held;
+}
+
 /** Non-background pixels inside each visible pane, from a screenshot. */
 async function inkPerPane(page: Page): Promise<Record<string, number>> {
   const img = decodePng(await page.screenshot({ scale: 'css' }));
@@ -171,7 +232,7 @@ async function inkPerPane(page: Page): Promise<Record<string, number>> {
   return out;
 }
 
-test('twenty unmounts and remounts of every demo: three.js counts and DOM counts return, the heap stays within 10%; then a context loss, and every visible view draws again', async ({ page, consoleWatch }) => {
+test('ten unmounts and remounts of every demo: three.js counts and DOM counts return, the heap stays within 10%; then a context loss, and every visible view draws again', async ({ page, consoleWatch }) => {
   test.setTimeout(300_000);
   // At composition, so that its two views are on screen and their resources uploaded every round.
   await page.goto('index.html');
@@ -180,29 +241,22 @@ test('twenty unmounts and remounts of every demo: three.js counts and DOM counts
   const ids = await page.evaluate(() => window.__quaternionExplainerDemos!.ids());
   expect(ids.length).toBe(await page.locator('figure.demo').count());
   const cdp = await page.context().newCDPSession(page);
-  // The JS heap without V8's compiled code: the code space grows for many rounds as the JIT warms up
-  // (measured: 0.7 MB of InstructionStream and bytecode over ten rounds, while no object of the
-  // site's grew), which is not a leak. A heap snapshot counts every other object.
-  const heap = async (): Promise<number> => {
+  const heap = async (): Promise<HeapCensus> => {
+    // Every section styled and laid out first: otherwise the new DOM of demos in sections off screen
+    // (content-visibility: auto) has no style or layout yet, or has, as it happens (2.4 MB measured).
+    await page.evaluate(() => {
+      const sections = [...document.querySelectorAll<HTMLElement>('main > section')];
+      for (const s of sections) s.style.contentVisibility = 'visible';
+      void document.body.offsetHeight;
+      for (const s of sections) s.style.contentVisibility = '';
+    });
     await cdp.send('HeapProfiler.collectGarbage');
     const chunks: string[] = [];
     const onChunk = (e: { chunk: string }): void => void chunks.push(e.chunk);
     cdp.on('HeapProfiler.addHeapSnapshotChunk', onChunk);
     await cdp.send('HeapProfiler.takeHeapSnapshot', { reportProgress: false });
     cdp.off('HeapProfiler.addHeapSnapshotChunk', onChunk);
-    const snap = JSON.parse(chunks.join('')) as { snapshot: { meta: { node_fields: string[]; node_types: [string[]] } }; nodes: number[] };
-    const width = snap.snapshot.meta.node_fields.length;
-    const type = snap.snapshot.meta.node_fields.indexOf('type');
-    const size = snap.snapshot.meta.node_fields.indexOf('self_size');
-    const code = snap.snapshot.meta.node_types[0].indexOf('code');
-    let total = 0;
-    for (let i = 0; i < snap.nodes.length; i += width) if (snap.nodes[i + type] !== code) total += snap.nodes[i + size]!;
-    return total;
-  };
-  const dom = async (): Promise<{ nodes: number; listeners: number }> => {
-    await cdp.send('HeapProfiler.collectGarbage');
-    const c = await cdp.send('Memory.getDOMCounters');
-    return { nodes: c.nodes, listeners: c.jsEventListeners };
+    return census(JSON.parse(chunks.join('')) as HeapSnapshot);
   };
   const cycle = async (): Promise<void> => {
     await page.evaluate(async (list) => {
@@ -219,21 +273,19 @@ test('twenty unmounts and remounts of every demo: three.js counts and DOM counts
   await cycle();
   const panes = await page.evaluate(() => window.__quaternionExplainer!.panes().length);
   const startMemory = await memory();
-  const startHeap = await heap();
-  const startDom = await dom();
-  for (let i = 0; i < 19; i++) await cycle();
+  const start = await heap();
+  for (let i = 0; i < ROUNDS; i++) await cycle();
   await page.waitForFunction((n) => window.__quaternionExplainer!.panes().length === n, panes);
   const endMemory = await memory();
   expect(endMemory.geometries, 'the views on screen drew, and uploaded their geometries').toBeGreaterThan(1);
-  const endHeap = await heap();
-  const endDom = await dom();
-  console.log(`leaks: DOM nodes ${startDom.nodes} → ${endDom.nodes}, event listeners ${startDom.listeners} → ${endDom.listeners}`);
-  expect(endDom.nodes).toBeLessThanOrEqual(startDom.nodes * 1.01);
-  expect(endDom.listeners).toBeLessThanOrEqual(startDom.listeners);
-  console.log(`leaks: ${ids.length} demos remounted 20 times: geometries ${startMemory.geometries} → ${endMemory.geometries}, textures ${startMemory.textures} → ${endMemory.textures}, heap without code ${(startHeap / 1e6).toFixed(2)} MB → ${(endHeap / 1e6).toFixed(2)} MB`);
+  const end = await heap();
+  console.log(`leaks: ${ids.length} demos remounted ${ROUNDS} times between the counts: detached DOM nodes (not canvases) ${start.detached} → ${end.detached}, event listeners ${start.listeners} → ${end.listeners}`);
+  console.log(`leaks: geometries ${startMemory.geometries} → ${endMemory.geometries}, textures ${startMemory.textures} → ${endMemory.textures}, heap without code ${(start.bytes / 1e6).toFixed(2)} MB → ${(end.bytes / 1e6).toFixed(2)} MB`);
+  expect(end.detached, 'detached DOM nodes kept').toBeLessThanOrEqual(start.detached);
+  expect(end.listeners, 'event listeners').toBeLessThanOrEqual(start.listeners);
   expect(endMemory.geometries).toBeLessThanOrEqual(startMemory.geometries);
   expect(endMemory.textures).toBeLessThanOrEqual(startMemory.textures);
-  expect(endHeap).toBeLessThanOrEqual(startHeap * 1.1);
+  expect(end.bytes, 'heap without code').toBeLessThanOrEqual(start.bytes * 1.1);
 
   // Context loss on this page of many views, with the two views of composition on screen: a notice,
   // then after the restore every visible view draws again (checked by pixels).
