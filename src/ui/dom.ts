@@ -79,10 +79,11 @@ export function prefersReducedMotion(): boolean {
 
 let overflowWatcher: ResizeObserver | null = null;
 let contentWatcher: MutationObserver | null = null;
+const scrollBoxes = new WeakSet<Element>();
 /**
  * Makes a box that scrolls sideways (a wide equation) reachable from the keyboard: it takes a tab
- * stop only while its content is wider than it is. Checked when the box is resized and when its
- * content changes (a live equation typeset anew), in the ResizeObserver's turn, without forcing a
+ * stop only while its content is wider than it is. Checked when the box is resized and when anything
+ * inside it changes (a live equation typeset anew), in the ResizeObserver's turn, without forcing a
  * layout.
  */
 export function keyboardScrollable<T extends HTMLElement>(el: T): T {
@@ -100,12 +101,19 @@ export function keyboardScrollable<T extends HTMLElement>(el: T): T {
   });
   // Observing again makes the ResizeObserver report the box once more, on the next frame.
   contentWatcher ??= new MutationObserver((records) => {
-    for (const box of new Set(records.map((r) => r.target as HTMLElement))) {
+    const boxes = new Set<Element>();
+    for (const r of records) {
+      let node: Node | null = r.target;
+      while (node && !(node instanceof Element && scrollBoxes.has(node))) node = node.parentNode;
+      if (node) boxes.add(node as Element);
+    }
+    for (const box of boxes) {
       overflowWatcher!.unobserve(box);
       overflowWatcher!.observe(box);
     }
   });
+  scrollBoxes.add(el);
   overflowWatcher.observe(el);
-  contentWatcher.observe(el, { childList: true });
+  contentWatcher.observe(el, { childList: true, subtree: true, characterData: true });
   return el;
 }

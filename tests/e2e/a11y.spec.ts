@@ -13,17 +13,41 @@ async function axeBothSchemes(page: Page, what: string): Promise<void> {
   await axe(page, `${what} (dark)`, true);
 }
 
-// Every page but the article (which budgets.spec.ts scrolls through, under the same policy): served
-// with the strict Content-Security-Policy to a reader who prefers reduced motion, in two halves that
-// run side by side: axe in both schemes, no policy violation, no request to another host.
+/** A phone's checks on the page as it is: no sideways scroll, and every control at least 44 px tall. */
+async function expectPhoneLayout(page: Page, what: string): Promise<void> {
+  const overflow = await page.evaluate(() => {
+    const width = document.documentElement.clientWidth;
+    const culprits = [...document.querySelectorAll<HTMLElement>('body *')]
+      .filter((el) => el.getBoundingClientRect().right > width + 0.5 && !el.closest('.eq, .table-scroll, .readout-value, .code-block, .stage-layer, .embed-preview'))
+      .slice(0, 3)
+      .map((el) => `${el.tagName.toLowerCase()}.${el.className} in #${el.closest('[id]')?.id}`);
+    return { by: document.documentElement.scrollWidth - width, culprits };
+  });
+  expect(overflow.by, `${what} scrolls sideways by ${overflow.by}px: ${overflow.culprits.join('; ')}`).toBeLessThanOrEqual(0);
+  const small = await page.evaluate(() =>
+    [...document.querySelectorAll<HTMLElement>('.demo input, .demo button, .demo select, .demo a.action')]
+      .filter((el) => el.offsetParent !== null && !(el instanceof HTMLInputElement && (el.type === 'radio' || el.type === 'checkbox')))
+      .filter((el) => el.getBoundingClientRect().height < 44)
+      .map((el) => `${el.tagName.toLowerCase()}.${el.className} ${el.getAttribute('aria-label') ?? el.textContent?.slice(0, 30)} ${el.getBoundingClientRect().height.toFixed(0)}px`),
+  );
+  expect(small, `${what}: controls under 44 px`).toEqual([]);
+}
+
+const PHONE = { viewport: { width: 360, height: 740 }, hasTouch: true, isMobile: true, deviceScaleFactor: 2 };
+
+// Every page but the article (which budgets.spec.ts scrolls through on a laptop's screen, under the
+// same policy, and the phones' test below on a phone's), on a phone, served with the strict
+// Content-Security-Policy to a reader who prefers reduced motion, in two halves that run side by
+// side: axe in both schemes, no sideways scroll, 44-pixel controls, no policy violation, no request
+// to another host. (One tour for all of these: each page load costs a second or more here.)
 const HALF = Math.ceil(DEMO_IDS.length / 2);
-test.describe('with a strict CSP and reduced motion', () => {
-  test.use({ reducedMotion: 'reduce' });
+test.describe('on a phone, with a strict CSP and reduced motion', () => {
+  test.use({ ...PHONE, reducedMotion: 'reduce' });
   for (const [part, ids] of [
     [1, DEMO_IDS.slice(0, HALF)],
     [2, DEMO_IDS.slice(HALF)],
   ] as const) {
-    test(`axe in both schemes, no CSP violation, no other host: ${part === 1 ? "the instructors' page and" : "the embed page's list, the example course page and"} embed pages ${part} of 2`, async ({ page }) => {
+    test(`axe in both schemes, no sideways scroll, 44 px controls, no CSP violation, no other host: ${part === 1 ? "the instructors' page and" : "the embed page's list, the example course page and"} embed pages ${part} of 2`, async ({ page }) => {
       test.setTimeout(240_000);
       const policy = await strictPolicy(page);
       if (part === 1) {
@@ -31,10 +55,12 @@ test.describe('with a strict CSP and reduced motion', () => {
         await expect(page.locator('.catalogue-card').first()).toBeVisible();
         const listed = await page.locator('.catalogue-card').evaluateAll((cards) => cards.map((c) => c.id.replace('catalogue-', '')));
         expect(listed).toEqual([...DEMO_IDS]);
+        await expectPhoneLayout(page, "the instructors' page");
         await axeBothSchemes(page, "the instructors' page");
       } else {
         await page.goto(`${policy.base}embed.html?demo=nothing-here`);
         await expect(page.locator('.demo-list li').first()).toBeVisible();
+        await expectPhoneLayout(page, "the embed page's list of demos");
         await axeBothSchemes(page, "the embed page's list of demos");
         await page.goto(`${policy.base}examples/course-page.html`);
         await page.getByRole('button', { name: '45° about k' }).click();
@@ -44,6 +70,7 @@ test.describe('with a strict CSP and reduced motion', () => {
         await page.goto(`${policy.base}embed.html?demo=${id}`);
         await expect(page.locator('.demo--mounted')).toBeVisible();
         await page.waitForTimeout(200);
+        await expectPhoneLayout(page, `embed.html?demo=${id}`);
         await axeBothSchemes(page, `embed.html?demo=${id}`);
       }
       policy.expectClean();
@@ -105,36 +132,13 @@ test('the 3D view: the canvas is hidden from assistive technology, each view has
 });
 
 test.describe('phones', () => {
-  test.use({ viewport: { width: 360, height: 740 }, hasTouch: true, isMobile: true, deviceScaleFactor: 2 });
+  test.use(PHONE);
 
-  for (const [what, urls] of [
-    ['the article', ['index.html']],
-    ["the instructors' page and every embed page", ['instructors.html', ...DEMO_IDS.map((id) => `embed.html?demo=${id}`)]],
-  ] as const) {
-  test(`${what}: no sideways scroll, controls at least 44 px tall, wide equations scroll in their own box`, async ({ page }) => {
-    test.setTimeout(300_000);
-    for (const url of urls) {
-      await page.goto(url);
-      if (url === 'index.html') await scrollThrough(page);
-      else await page.waitForTimeout(400);
-      const overflow = await page.evaluate(() => {
-        const width = document.documentElement.clientWidth;
-        const culprits = [...document.querySelectorAll<HTMLElement>('body *')]
-          .filter((el) => el.getBoundingClientRect().right > width + 0.5 && !el.closest('.eq, .table-scroll, .readout-value, .code-block, .stage-layer, .embed-preview'))
-          .slice(0, 3)
-          .map((el) => `${el.tagName.toLowerCase()}.${el.className} in #${el.closest('[id]')?.id}`);
-        return { by: document.documentElement.scrollWidth - width, culprits };
-      });
-      expect(overflow.by, `${url} scrolls sideways by ${overflow.by}px: ${overflow.culprits.join('; ')}`).toBeLessThanOrEqual(0);
-      const small = await page.evaluate(() =>
-        [...document.querySelectorAll<HTMLElement>('.demo input, .demo button, .demo select, .demo a.action')]
-          .filter((el) => el.offsetParent !== null && !(el instanceof HTMLInputElement && (el.type === 'radio' || el.type === 'checkbox')))
-          .filter((el) => el.getBoundingClientRect().height < 44)
-          .map((el) => `${el.tagName.toLowerCase()}.${el.className} ${el.getAttribute('aria-label') ?? el.textContent?.slice(0, 30)} ${el.getBoundingClientRect().height.toFixed(0)}px`),
-      );
-      expect(small, `${url}: controls under 44 px`).toEqual([]);
-    }
-    if (urls[0] !== 'index.html') return;
+  test('the article: no sideways scroll, controls at least 44 px tall, wide equations scroll in their own box', async ({ page }) => {
+    test.setTimeout(120_000);
+    await page.goto('index.html');
+    await scrollThrough(page);
+    await expectPhoneLayout(page, 'the article');
     const wide = await page.evaluate(() =>
       [...document.querySelectorAll<HTMLElement>('.eq')].map((eq) => ({ scroll: eq.scrollWidth > eq.clientWidth, overflowX: getComputedStyle(eq).overflowX, right: eq.getBoundingClientRect().right })),
     );
@@ -144,7 +148,6 @@ test.describe('phones', () => {
       expect(eq.right).toBeLessThanOrEqual(360);
     }
   });
-  }
 
   test('a one-finger swipe over a demo scrolls the page, until the reader engages the view', async ({ page }) => {
     await page.goto('index.html#demo-rotate-vector');

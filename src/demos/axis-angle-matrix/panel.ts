@@ -3,7 +3,7 @@
 // (where i, j or k goes), and, for the two entries the paper misprinted, what the print would give.
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import { num } from '../format.ts';
-import { h } from '../../ui/dom.ts';
+import { h, keyboardScrollable } from '../../ui/dom.ts';
 import { renderTex } from '../../ui/tex.ts';
 import type { AxisAngleMatrixOutputs, AxisAngleMatrixParams } from './index.ts';
 import { PRINTED_RULES, RULES, ruleSubstitutedTex, ruleTex, ruleValue, type EntryRule } from './terms.ts';
@@ -61,7 +61,7 @@ export function createPanel(tools: PanelTools<AxisAngleMatrixParams>): DemoPanel
   const intro = h('p', { class: 'aam-intro' });
   const table = h('table', { class: 'aam-matrix' }, caption, body);
   const where = h('p', { class: 'aam-where' });
-  const equation = h('div', { class: 'aam-eq' });
+  const equation = keyboardScrollable(h('div', { class: 'aam-eq' }));
   const meaning = h('p', { class: 'aam-meaning' });
   const printed = h('div', { class: 'aam-printed' });
   const detail = h('div', { class: 'aam-detail', 'aria-live': 'polite' }, where, equation, meaning, printed);

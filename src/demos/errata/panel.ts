@@ -3,7 +3,7 @@
 // live check: what the printed version gives for the reader's v against the corrected one. The
 // numeric matrices carry their entries at full precision in data-values, for checking.
 import type { Mat3 } from '../../math/index.ts';
-import { h } from '../../ui/dom.ts';
+import { h, keyboardScrollable } from '../../ui/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import { num, texNum, texVec } from '../format.ts';
 import { texSlot, type TexSlot } from '../rotate-vector/panel-kit.ts';
@@ -107,7 +107,7 @@ interface Card {
 }
 
 function labelled(label: string, slot: TexSlot, key?: string): HTMLElement {
-  return h('div', { class: 'er-formula', 'data-role': key }, h('p', { class: 'er-formula-label' }, label), slot.element);
+  return keyboardScrollable(h('div', { class: 'er-formula', 'data-role': key }, h('p', { class: 'er-formula-label' }, label), slot.element));
 }
 
 function verdictLine(): HTMLElement {

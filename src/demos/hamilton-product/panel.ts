@@ -62,7 +62,7 @@ function side(x: 'p' | 'q', y: 'p' | 'q'): Side {
 
 /** Eq. 5 / Table 2: the sixteen products p_a q_b with their units resolved, and the sum per unit. */
 function sixteen(): { element: HTMLElement; update(p: Quat, q: Quat): void } {
-  const box = h('div', { class: 'hp-sixteen' });
+  const box = keyboardScrollable(h('div', { class: 'hp-sixteen' }));
   const details = h('details', { class: 'hp-details' }, h('summary', {}, 'All sixteen terms of eq. 5 (Table 2)'), box);
   let last: { p: Quat; q: Quat } | null = null;
   const render = (): void => {

@@ -42,7 +42,7 @@ export interface StepItem {
 /** One step of a derivation: its sentence, its TeX lines and a note, kept in step with set(). */
 export function stepItem(): StepItem {
   const text = h('p', { class: 'pk-step-text' });
-  const lines = h('div', { class: 'pk-step-lines' });
+  const lines = keyboardScrollable(h('div', { class: 'pk-step-lines' }));
   const note = h('p', { class: 'pk-step-note', hidden: true });
   const element = h('li', { class: 'pk-step' }, text, lines, note);
   const slots: TexSlot[] = [];

@@ -3,7 +3,7 @@
 // sides of the modulus law with every square written out. Plain text, so it reads exactly as shown.
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import { num } from '../format.ts';
-import { h } from '../../ui/dom.ts';
+import { h, keyboardScrollable } from '../../ui/dom.ts';
 import { factors, polyWords, type TripletModulusOutputs, type TripletModulusParams } from './index.ts';
 import { expand, UNIT_NAMES, type Rule, type Term } from './terms.ts';
 
@@ -51,8 +51,8 @@ function cellText(t: Term): { raw: string | null; result: string } {
 
 export function createPanel(_tools: PanelTools<TripletModulusParams>): DemoPanel<TripletModulusParams, TripletModulusOutputs> {
   const heading = h('p', { class: 'tm-heading' });
-  const gridBox = h('div', { class: 'tm-scroll' });
-  const work = h('div', { class: 'tm-work' });
+  const gridBox = keyboardScrollable(h('div', { class: 'tm-scroll' }));
+  const work = keyboardScrollable(h('div', { class: 'tm-work' }));
   const element = h('div', { class: 'tm-panel' }, heading, h('div', { class: 'tm-body' }, gridBox, work));
 
   function update(p: TripletModulusParams, o: TripletModulusOutputs): void {

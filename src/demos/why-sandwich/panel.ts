@@ -2,7 +2,7 @@
 // it is not zero, and §3's derivation run with the reader's numbers, the step that concerns the
 // chosen product marked.
 import { add3, cross, scale3, type Quat, type Vec3 } from '../../math/index.ts';
-import { h } from '../../ui/dom.ts';
+import { h, keyboardScrollable } from '../../ui/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import { num, texNum } from '../format.ts';
 import { stepItem, texSlot, type StepContent } from '../rotate-vector/panel-kit.ts';
@@ -123,7 +123,7 @@ export function createPanel(_tools: PanelTools<WhySandwichParams>): DemoPanel<Wh
   const result = h(
     'div',
     { class: 'ws-result', role: 'group', 'aria-label': 'The product' },
-    h('p', { class: 'ws-result-line' }, name.element, ' ', realPart.element, ' ', rest.element),
+    keyboardScrollable(h('p', { class: 'ws-result-line' }, name.element, ' ', realPart.element, ' ', rest.element)),
     verdict,
   );
   const items = Array.from({ length: STEP_COUNT }, () => stepItem());
