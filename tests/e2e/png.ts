@@ -34,16 +34,16 @@ export function decodePng(buf: Buffer): Image {
   const raw = inflateSync(Buffer.concat(idat));
   const stride = width * channels;
   const out = new Uint8Array(width * height * 4);
-  const prev = new Uint8Array(stride);
-  const cur = new Uint8Array(stride);
+  // Rows are unfiltered in place, each against the row above it (already unfiltered), then copied out.
   for (let y = 0; y < height; y++) {
-    const filter = raw[y * (stride + 1)]!;
-    const line = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
+    const start = y * (stride + 1) + 1;
+    const filter = raw[start - 1]!;
+    const above = start - stride - 1;
     for (let i = 0; i < stride; i++) {
-      const a = i >= channels ? cur[i - channels]! : 0;
-      const b = prev[i]!;
-      const c = i >= channels ? prev[i - channels]! : 0;
-      let v = line[i]!;
+      const a = i >= channels ? raw[start + i - channels]! : 0;
+      const b = y > 0 ? raw[above + i]! : 0;
+      const c = i >= channels && y > 0 ? raw[above + i - channels]! : 0;
+      let v = raw[start + i]!;
       if (filter === 1) v += a;
       else if (filter === 2) v += b;
       else if (filter === 3) v += (a + b) >> 1;
@@ -54,12 +54,17 @@ export function decodePng(buf: Buffer): Image {
         const pc = Math.abs(p - c);
         v += pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
       }
-      cur[i] = v & 255;
+      raw[start + i] = v & 255;
     }
-    for (let x = 0; x < width; x++) {
-      out.set([cur[x * channels]!, cur[x * channels + 1]!, cur[x * channels + 2]!, channels === 4 ? cur[x * channels + 3]! : 255], (y * width + x) * 4);
+    if (channels === 4) out.set(raw.subarray(start, start + stride), y * width * 4);
+    else {
+      for (let x = 0, o = y * width * 4, i = start; x < width; x++, o += 4, i += 3) {
+        out[o] = raw[i]!;
+        out[o + 1] = raw[i + 1]!;
+        out[o + 2] = raw[i + 2]!;
+        out[o + 3] = 255;
+      }
     }
-    prev.set(cur);
   }
   return { width, height, data: out };
 }
