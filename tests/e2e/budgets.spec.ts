@@ -10,7 +10,7 @@ import { join, resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { axe, contexts, countNear, expect, hexToRgb, projectInTest, scrollThrough, shot, strictPolicy, test, waitForPane, waitForQuiet } from './fixtures.ts';
+import { axe, contexts, countOnScreen, expect, hexToRgb, projectInTest, scrollThrough, strictPolicy, test, waitForPane, waitForQuiet } from './fixtures.ts';
 
 const DIST = resolve(process.env.E2E_DIST ?? 'dist');
 const KB = 1000;
@@ -89,7 +89,7 @@ test('the article scrolled through: weight within budget, one WebGL2 context, dr
   await page.locator('#demo-rotate-vector [data-pane="main"]').scrollIntoViewIfNeeded();
   await waitForPane(page, 'rotate-vector/main');
   const tip = await projectInTest(page, 'rotate-vector/main', new Vector3(0, 0, 0.91));
-  expect(countNear(await shot(page), tip.x, tip.y, hexToRgb(LIGHT.output), 1, 45), 'orange pixels at the tip of w').toBeGreaterThanOrEqual(5);
+  expect(await countOnScreen(page, tip, hexToRgb(LIGHT.output), 1, 45), 'orange pixels at the tip of w').toBeGreaterThanOrEqual(5);
   const c = await page.evaluate(() => window.__quaternionExplainer!.stats());
   await page.locator('#demo-rotate-vector').getByRole('slider', { name: 'Angle θ' }).evaluate((el: HTMLInputElement) => {
     el.value = '33';

@@ -7,7 +7,7 @@ import { pathToFileURL } from 'node:url';
 import type { Frame, Page } from '@playwright/test';
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countNear, expect, hexToRgb, projectInTest, settle, shot, subfolderBase, test, waitForPane } from './fixtures.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, subfolderBase, test, waitForPane } from './fixtures.ts';
 
 const ORANGE = hexToRgb(LIGHT.output);
 const PREFIX = 'quaternion-explainer:';
@@ -191,7 +191,7 @@ test('the single file opened from disk renders a demo and a slider changes it', 
   const tipAt = async (deg: number): Promise<number> => {
     const w = new Vector3(0, 1, 0).applyQuaternion(new Quaternion().setFromAxisAngle(new Vector3(1, 0, 0), (deg * Math.PI) / 180));
     const at = await projectInTest(page, 'rotate-vector/main', w.multiplyScalar(0.91));
-    return countNear(await shot(page), at.x, at.y, ORANGE, 1, 45);
+    return await countOnScreen(page, at, ORANGE, 1, 45);
   };
   expect(await tipAt(90)).toBeGreaterThanOrEqual(5);
   await page.getByRole('slider', { name: 'Angle θ' }).fill('200');
@@ -212,7 +212,7 @@ test('the site works from a sub-folder of a course site', async ({ page }) => {
   await page.goto(`${base}index.html#demo-rotate-vector`);
   await waitForPane(page, 'rotate-vector/main');
   const at = await projectInTest(page, 'rotate-vector/main', new Vector3(0, 0, 0.91));
-  expect(countNear(await shot(page), at.x, at.y, ORANGE, 1, 45)).toBeGreaterThanOrEqual(5);
+  expect(await countOnScreen(page, at, ORANGE, 1, 45)).toBeGreaterThanOrEqual(5);
   await page.goto(`${base}embed.html?demo=rotate-vector&angle=180`);
   await expect(page.locator('.demo-summary')).toHaveText('j rotated 180° about i gives −j.');
   await page.goto(`${base}instructors.html`);

@@ -5,7 +5,7 @@ import fc from 'fast-check';
 import { CHROMIUM_FLAGS, findChromium } from '../../scripts/browser.mjs';
 import { isValid, type Schema } from '../../src/params/schema.ts';
 import { decodePng } from './png.ts';
-import { DEMO_IDS, expect, scrollThrough, settle, test, waitForQuiet } from './fixtures.ts';
+import { DEMO_IDS, expect, mountAll, settle, test, waitForQuiet } from './fixtures.ts';
 
 const PREFIX = 'quaternion-explainer:';
 
@@ -123,7 +123,7 @@ test('without WebGL, every page shows its fallback, the numbers follow the contr
       if (m.type() === 'error' || m.type() === 'warning') problems.push(`${page.url()}: ${m.text()}`);
     });
     await page.goto(new URL('index.html', baseURL).href);
-    await scrollThrough(page);
+    await mountAll(page);
     const withViews = await page.locator('figure.demo .demo-view:not([hidden])').count();
     expect(await page.locator('figure.demo .view-fallback').count()).toBe(withViews);
     expect(await page.locator('canvas').count()).toBe(0);
@@ -236,7 +236,7 @@ test('ten unmounts and remounts of every demo: three.js counts and DOM counts re
   test.setTimeout(300_000);
   // At composition, so that its two views are on screen and their resources uploaded every round.
   await page.goto('index.html');
-  await scrollThrough(page);
+  await mountAll(page);
   await page.locator('#demo-composition [data-pane="pq"]').scrollIntoViewIfNeeded();
   const ids = await page.evaluate(() => window.__quaternionExplainerDemos!.ids());
   expect(ids.length).toBe(await page.locator('figure.demo').count());
@@ -267,6 +267,15 @@ test('ten unmounts and remounts of every demo: three.js counts and DOM counts re
   };
   // Counted once the remounted views have drawn (and so uploaded their resources) again.
   const memory = async (): Promise<{ geometries: number; textures: number }> => {
+    await page.waitForFunction(() => {
+      const { drawsByPane } = window.__quaternionExplainer!.stats();
+      return [...document.querySelectorAll<HTMLElement>('[data-pane]')]
+        .filter((el) => {
+          const r = el.getBoundingClientRect();
+          return r.bottom > 0 && r.top < innerHeight && r.width > 0;
+        })
+        .every((el) => (drawsByPane[`${el.closest('figure')!.getAttribute('data-demo')}/${el.dataset.pane}`] ?? 0) > 0);
+    });
     await waitForQuiet(page);
     return page.evaluate(() => window.__quaternionExplainer!.stats().memory);
   };

@@ -86,6 +86,22 @@ export function colourDistance(a: readonly number[], b: readonly number[]): numb
   return Math.hypot(a[0]! - b[0]!, a[1]! - b[1]!, a[2]! - b[2]!);
 }
 
+/**
+ * How many pixels of the (2r+1)² square around `at` (CSS pixels from the viewport's top left) are
+ * within `tol` of `rgb` on screen now. Takes a screenshot of that square only (a full one costs
+ * three times as long here); a point off screen has none.
+ */
+export async function countOnScreen(page: Page, at: { x: number; y: number }, rgb: readonly number[], r = 2, tol = 40): Promise<number> {
+  const view = page.viewportSize()!;
+  const x0 = Math.max(0, Math.round(at.x) - r);
+  const y0 = Math.max(0, Math.round(at.y) - r);
+  const x1 = Math.min(view.width, Math.round(at.x) + r + 1);
+  const y1 = Math.min(view.height, Math.round(at.y) + r + 1);
+  if (x1 <= x0 || y1 <= y0) return 0;
+  const img = decodePng(await page.screenshot({ clip: { x: x0, y: y0, width: x1 - x0, height: y1 - y0 }, scale: 'css' }));
+  return countNear(img, at.x - x0, at.y - y0, rgb, r, tol);
+}
+
 /** How many pixels of the (2r+1)² square around (x, y) are within `tol` of `rgb`. */
 export function countNear(img: Image, x: number, y: number, rgb: readonly number[], r = 2, tol = 40): number {
   let n = 0;
@@ -144,6 +160,23 @@ export async function scrollThrough(page: Page): Promise<void> {
     await settle(page);
   }
   await page.waitForFunction(() => document.querySelectorAll('figure.demo:not(.demo--mounted)').length === 0, undefined, { timeout: 30_000 });
+}
+
+/**
+ * Mounts every demo on a page the quick way: brings each figure not yet mounted into view in turn (a
+ * jump, as a link to it would), instead of scrolling a screen at a time. The article's one
+ * scroll-through, a reader's, is in budgets.spec.ts.
+ */
+export async function mountAll(page: Page): Promise<void> {
+  await page.waitForFunction(
+    () => {
+      const waiting = [...document.querySelectorAll<HTMLElement>('figure.demo:not(.demo--mounted)')];
+      waiting.find((f) => !f.dataset.mountStarted)?.scrollIntoView({ block: 'center' });
+      return waiting.length === 0;
+    },
+    undefined,
+    { timeout: 60_000, polling: 100 },
+  );
 }
 
 /** The demo ids of src/demos/registry.ts (read as text: the definitions import CSS, which Node cannot). */

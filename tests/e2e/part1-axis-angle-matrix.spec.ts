@@ -3,7 +3,7 @@
 import { Matrix4, Vector3 } from 'three';
 import type { Page } from '@playwright/test';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countNear, expect, hexToRgb, projectInTest, settle, shot, test, waitForPane } from './fixtures.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
 
 const KEY = 'axis-angle-matrix/main';
 const TEAL = hexToRgb(LIGHT.accent);
@@ -17,7 +17,7 @@ function turned(p: Vector3, axis: [number, number, number], deg: number): Vector
 
 async function expectAt(page: Page, point: Vector3, rgb: number[], what: string, min = 5): Promise<void> {
   const at = await projectInTest(page, KEY, point);
-  const hits = countNear(await shot(page), at.x, at.y, rgb, 2, 45);
+  const hits = await countOnScreen(page, at, rgb, 2, 45);
   expect(hits, `${what} at (${at.x.toFixed(1)}, ${at.y.toFixed(1)})`).toBeGreaterThanOrEqual(min);
 }
 
@@ -28,7 +28,7 @@ test.describe('axis-angle-matrix', () => {
     await expectAt(page, turned(TIP, [0, 0, 1], 90), TEAL, 'tip after 90° about k');
     // Not where it started.
     const start = await projectInTest(page, KEY, TIP);
-    expect(countNear(await shot(page), start.x, start.y, TEAL, 1, 45)).toBeLessThan(3);
+    expect(await countOnScreen(page, start, TEAL, 1, 45)).toBeLessThan(3);
     await expect(page.locator('.demo-summary')).toHaveText(
       'glRotated(90, 0, 0, 1) puts c = 0 and s = 1 into eq. 1 and turns the F 90° about k: i goes to j, j to −i, k to k.',
     );

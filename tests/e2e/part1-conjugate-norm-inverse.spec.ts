@@ -4,7 +4,7 @@
 import { Vector3 } from 'three';
 import type { Page } from '@playwright/test';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countNear, expect, hexToRgb, projectInTest, settle, shot, test, waitForPane } from './fixtures.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
 
 const KEY = 'conjugate-norm-inverse/main';
 const ORANGE = hexToRgb(LIGHT.output);
@@ -19,7 +19,7 @@ const inside = (tip: Vector3, back = 0.09): Vector3 => tip.clone().multiplyScala
 
 async function count(page: Page, point: Vector3, rgb: number[]): Promise<number> {
   const at = await projectInTest(page, KEY, point);
-  return countNear(await shot(page), at.x, at.y, rgb, 1, 45);
+  return await countOnScreen(page, at, rgb, 1, 45);
 }
 
 test.describe('conjugate-norm-inverse', () => {

@@ -3,14 +3,14 @@
 import { Vector3 } from 'three';
 import type { Page } from '@playwright/test';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countNear, expect, hexToRgb, projectInTest, settle, shot, test, waitForPane } from './fixtures.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
 
 const KEY = 'ijk-table/main';
 const ORANGE = hexToRgb(LIGHT.output);
 
 async function orangeAt(page: Page, point: Vector3): Promise<number> {
   const at = await projectInTest(page, KEY, point);
-  return countNear(await shot(page), at.x, at.y, ORANGE, 1, 45);
+  return await countOnScreen(page, at, ORANGE, 1, 45);
 }
 
 test.describe('ijk-table', () => {

@@ -4,7 +4,7 @@
 import { Vector3 } from 'three';
 import type { Page } from '@playwright/test';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countNear, expect, hexToRgb, projectInTest, settle, shot, test, waitForPane } from './fixtures.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
 
 const KEY = 'triplet-modulus/main';
 const ORANGE = hexToRgb(LIGHT.output);
@@ -17,7 +17,7 @@ function head(tip: Vector3): Vector3 {
 
 async function expectAt(page: Page, point: Vector3, rgb: number[], what: string): Promise<void> {
   const at = await projectInTest(page, KEY, point);
-  const hits = countNear(await shot(page), at.x, at.y, rgb, 1, 45);
+  const hits = await countOnScreen(page, at, rgb, 1, 45);
   expect(hits, `${what} at (${at.x.toFixed(1)}, ${at.y.toFixed(1)})`).toBeGreaterThanOrEqual(5);
 }
 

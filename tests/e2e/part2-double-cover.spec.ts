@@ -4,7 +4,7 @@
 import type { Page } from '@playwright/test';
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countNear, expect, hexToRgb, projectInTest, settle, shot, test, waitForPane } from './fixtures.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
 
 const ORANGE = hexToRgb(LIGHT.output);
 const POINTER = 1.25;
@@ -22,7 +22,7 @@ function pointerHead(deg: number): Vector3 {
 
 async function orange(page: Page, key: string, p: Vector3, r = 1): Promise<number> {
   const at = await projectInTest(page, key, p);
-  return countNear(await shot(page), at.x, at.y, ORANGE, r, 45);
+  return await countOnScreen(page, at, ORANGE, r, 45);
 }
 
 test.describe('double-cover', () => {

@@ -5,7 +5,7 @@ import type { Page } from '@playwright/test';
 import { Matrix4, Quaternion, Vector3 } from 'three';
 import { TERM_COLOURS } from '../../src/demos/matrix-form/view.ts';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countNear, expect, hexToRgb, projectInTest, settle, shot, test, waitForPane } from './fixtures.ts';
+import { countNear, countOnScreen, expect, hexToRgb, projectInTest, settle, shot, test, waitForPane } from './fixtures.ts';
 
 const KEY = 'matrix-form/main';
 
@@ -35,7 +35,7 @@ async function values(page: Page, key: string): Promise<number[]> {
 async function headPixels(page: Page, from: Vector3, to: Vector3, hex: string, back = 0.09): Promise<number> {
   const dir = to.clone().sub(from).normalize();
   const at = await projectInTest(page, KEY, to.clone().sub(dir.multiplyScalar(back)));
-  return countNear(await shot(page), at.x, at.y, hexToRgb(hex), 1, 45);
+  return await countOnScreen(page, at, hexToRgb(hex), 1, 45);
 }
 
 async function expectHeadToTail(page: Page, axis: number[], deg: number, v: number[], clockwise = false): Promise<void> {

@@ -2,14 +2,14 @@
 // paper's θ, a turn by 2θ) and the step-through of §4's algebra, driven by the real buttons.
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countNear, expect, hexToRgb, projectInTest, settle, shot, test, waitForPane } from './fixtures.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
 
 const KEY = 'rotate-vector/main';
 const ORANGE = hexToRgb(LIGHT.output);
 
 async function tipDrawn(page: import('@playwright/test').Page, w: Vector3): Promise<number> {
   const at = await projectInTest(page, KEY, w.clone().multiplyScalar(1 - 0.09 / w.length()));
-  return countNear(await shot(page), at.x, at.y, ORANGE, 1, 45);
+  return await countOnScreen(page, at, ORANGE, 1, 45);
 }
 
 test.describe('rotate-vector, part 2', () => {

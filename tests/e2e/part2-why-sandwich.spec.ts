@@ -4,7 +4,7 @@
 import type { Locator, Page } from '@playwright/test';
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countNear, expect, hexToRgb, projectInTest, settle, shot, test, waitForPane } from './fixtures.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
 
 const KEY = 'why-sandwich/main';
 const ORANGE = hexToRgb(LIGHT.output);
@@ -16,7 +16,7 @@ function headPoint(tip: Vector3, back = 0.09): Vector3 {
 
 async function orangeAt(page: Page, world: Vector3): Promise<number> {
   const at = await projectInTest(page, KEY, headPoint(world));
-  return countNear(await shot(page), at.x, at.y, ORANGE, 1, 45);
+  return await countOnScreen(page, at, ORANGE, 1, 45);
 }
 
 /** The TeX source the typesetter keeps in its MathML annotation. */

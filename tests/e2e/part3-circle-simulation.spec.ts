@@ -4,7 +4,7 @@
 import type { Page } from '@playwright/test';
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { colourDistance, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
+import { colourDistance, countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
 import { decodePng, type Image } from './png.ts';
 
 const ORANGE = hexToRgb(LIGHT.output);
@@ -168,7 +168,7 @@ test.describe('circle-simulation', () => {
     await expect(figure.locator('.demo-summary')).toContainText('turned 300° about the x axis');
     expect(await page.evaluate((k) => window.__quaternionExplainer!.camera(k)!.type, KEY)).toBe('PerspectiveCamera');
     let at = await projectInTest(page, KEY, expectedPoint([1, 0, 0], 300, 45));
-    expect(countNear(await shot(page), at.x, at.y, ORANGE, 2, 40)).toBeGreaterThanOrEqual(18);
+    expect(await countOnScreen(page, at, ORANGE, 2, 40)).toBeGreaterThanOrEqual(18);
     await expect(figure.locator('.demo-readouts')).toContainText('GL_MODELVIEW × mat');
 
     // Back to the paper's view with the radio button: the same point, seen down z.
@@ -176,10 +176,10 @@ test.describe('circle-simulation', () => {
     await settle(page);
     expect(await page.evaluate((k) => window.__quaternionExplainer!.camera(k)!.type, KEY)).toBe('OrthographicCamera');
     at = await projectInTest(page, KEY, expectedPoint([1, 0, 0], 300, 45));
-    expect(countNear(await shot(page), at.x, at.y, ORANGE, 2, 40)).toBeGreaterThanOrEqual(18);
+    expect(await countOnScreen(page, at, ORANGE, 2, 40)).toBeGreaterThanOrEqual(18);
     await expect(figure.locator('.demo-summary')).toContainText('cannot be seen');
     // The insets are drawn too: the front inset shows the point where its own camera puts it.
     const front = await projectInTest(page, 'circle-simulation/front', expectedPoint([1, 0, 0], 300, 45));
-    expect(countNear(await shot(page), front.x, front.y, ORANGE, 1, 40)).toBeGreaterThanOrEqual(5);
+    expect(await countOnScreen(page, front, ORANGE, 1, 40)).toBeGreaterThanOrEqual(5);
   });
 });

@@ -4,7 +4,7 @@
 import type { Locator, Page } from '@playwright/test';
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countNear, expect, hexToRgb, projectInTest, settle, shot, test, waitForPane } from './fixtures.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
 
 const NOSE = hexToRgb(LIGHT.output);
 /** The aircraft's size (centre to nose) in src/demos/composition/view.ts. */
@@ -16,7 +16,7 @@ const Q = q([1, 0, 0], 90);
 
 async function expectNose(page: Page, pane: 'pq' | 'qp', r: Quaternion, what: string): Promise<void> {
   const at = await projectInTest(page, `composition/${pane}`, new Vector3(SIZE, 0, 0).applyQuaternion(r));
-  expect(countNear(await shot(page), at.x, at.y, NOSE, 2, 45), `${what}: nose in ${pane} at (${at.x.toFixed(0)}, ${at.y.toFixed(0)})`).toBeGreaterThanOrEqual(8);
+  expect(await countOnScreen(page, at, NOSE, 2, 45), `${what}: nose in ${pane} at (${at.x.toFixed(0)}, ${at.y.toFixed(0)})`).toBeGreaterThanOrEqual(8);
 }
 
 async function refresh(page: Page): Promise<void> {

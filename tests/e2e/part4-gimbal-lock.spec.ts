@@ -5,7 +5,7 @@
 import type { Locator, Page } from '@playwright/test';
 import { Euler, Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { colourDistance, countNear, expect, hexToRgb, projectInTest, settle, shot, test, waitForPane } from './fixtures.ts';
+import { colourDistance, countOnScreen, expect, hexToRgb, projectInTest, settle, shot, test, waitForPane } from './fixtures.ts';
 import { pixel, type Image } from './png.ts';
 
 const GIMBAL = 'gimbal-lock/gimbal';
@@ -69,7 +69,7 @@ async function slide(page: Page, root: Locator, name: string, value: number): Pr
 async function expectNoseAt(page: Page, key: string, q: Quaternion, what: string): Promise<void> {
   const tip = new Vector3(NOSE_AT, 0, 0).applyQuaternion(q);
   const at = await projectInTest(page, key, tip);
-  expect(countNear(await shot(page), at.x, at.y, NOSE, 2, 45), `${what}: nose marker in ${key} at (${at.x.toFixed(0)}, ${at.y.toFixed(0)})`).toBeGreaterThanOrEqual(8);
+  expect(await countOnScreen(page, at, NOSE, 2, 45), `${what}: nose marker in ${key} at (${at.x.toFixed(0)}, ${at.y.toFixed(0)})`).toBeGreaterThanOrEqual(8);
 }
 
 test.describe('gimbal-lock', () => {

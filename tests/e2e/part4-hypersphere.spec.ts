@@ -5,7 +5,7 @@ import type { Page } from '@playwright/test';
 import { Quaternion, Vector3 } from 'three';
 import { EDGE } from '../../src/demos/hypersphere/view.ts';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countNear, expect, hexToRgb, projectInTest, settle, shot, test, waitForPane } from './fixtures.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
 
 const ORANGE = hexToRgb(LIGHT.output);
 const SPACE = 'hypersphere/space';
@@ -20,7 +20,7 @@ function image(deg: number): Vector3 | null {
 
 async function orangeAt(page: Page, key: string, p: Vector3, r = 2): Promise<number> {
   const at = await projectInTest(page, key, p);
-  return countNear(await shot(page), at.x, at.y, ORANGE, r, 45);
+  return await countOnScreen(page, at, ORANGE, r, 45);
 }
 
 test.describe('hypersphere', () => {

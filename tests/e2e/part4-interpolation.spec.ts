@@ -4,7 +4,7 @@
 import type { Locator, Page } from '@playwright/test';
 import { Euler, Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countNear, expect, hexToRgb, projectInTest, settle, shot, test, waitForPane } from './fixtures.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
 
 const KEY = 'interpolation/main';
 const SLERP = hexToRgb(LIGHT.output);
@@ -37,7 +37,7 @@ function flatness(v: number[]): number {
 
 async function expectMarker(page: Page, at: Vector3, rgb: readonly number[], what: string): Promise<{ x: number; y: number }> {
   const p = await projectInTest(page, KEY, at);
-  expect(countNear(await shot(page), p.x, p.y, rgb, 1, 45), `${what} marker at (${p.x.toFixed(0)}, ${p.y.toFixed(0)})`).toBeGreaterThanOrEqual(5);
+  expect(await countOnScreen(page, p, rgb, 1, 45), `${what} marker at (${p.x.toFixed(0)}, ${p.y.toFixed(0)})`).toBeGreaterThanOrEqual(5);
   return p;
 }
 

@@ -2,7 +2,7 @@
 // view's camera put it, for settings made through the URL and through the real slider.
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countNear, expect, hexToRgb, projectInTest, settle, shot, test, waitForPane } from './fixtures.ts';
+import { countNear, countOnScreen, expect, hexToRgb, projectInTest, settle, shot, test, waitForPane } from './fixtures.ts';
 
 const ORANGE = hexToRgb(LIGHT.output);
 const KEY = 'rotate-vector/main';
@@ -59,7 +59,7 @@ test.describe('rotate-vector', () => {
     await expectTipAt(page, expectedW([1, 0, 0], 150, [0, 1, 0]), 'after the slider');
     // The old tip is no longer drawn there.
     const old = await projectInTest(page, KEY, headPoint(expectedW([1, 0, 0], 90, [0, 1, 0])));
-    expect(countNear(await shot(page), old.x, old.y, ORANGE, 1, 45)).toBeLessThan(3);
+    expect(await countOnScreen(page, old, ORANGE, 1, 45)).toBeLessThan(3);
     await expect(figure.getByRole('textbox', { name: 'Angle θ in degrees' })).toHaveValue('150');
 
     // The keyboard: one arrow press is one degree.
