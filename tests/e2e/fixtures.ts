@@ -86,6 +86,21 @@ export function colourDistance(a: readonly number[], b: readonly number[]): numb
   return Math.hypot(a[0]! - b[0]!, a[1]! - b[1]!, a[2]! - b[2]!);
 }
 
+/** A screenshot of part of the viewport, decoded, with the page position of its top-left pixel. */
+export interface Shot {
+  img: Image;
+  ox: number;
+  oy: number;
+}
+
+/** A screenshot of `box` (CSS pixels from the viewport's top left, widened to whole pixels) only. */
+export async function shotOf(page: Page, box: { x: number; y: number; width: number; height: number }): Promise<Shot> {
+  const x = Math.floor(box.x);
+  const y = Math.floor(box.y);
+  const clip = { x, y, width: Math.ceil(box.x + box.width) - x, height: Math.ceil(box.y + box.height) - y };
+  return { img: decodePng(await page.screenshot({ clip, scale: 'css' })), ox: x, oy: y };
+}
+
 /**
  * How many pixels of the (2r+1)² square around `at` (CSS pixels from the viewport's top left) are
  * within `tol` of `rgb` on screen now. Takes a screenshot of that square only (a full one costs
@@ -98,8 +113,8 @@ export async function countOnScreen(page: Page, at: { x: number; y: number }, rg
   const x1 = Math.min(view.width, Math.round(at.x) + r + 1);
   const y1 = Math.min(view.height, Math.round(at.y) + r + 1);
   if (x1 <= x0 || y1 <= y0) return 0;
-  const img = decodePng(await page.screenshot({ clip: { x: x0, y: y0, width: x1 - x0, height: y1 - y0 }, scale: 'css' }));
-  return countNear(img, at.x - x0, at.y - y0, rgb, r, tol);
+  const { img, ox, oy } = await shotOf(page, { x: x0, y: y0, width: x1 - x0, height: y1 - y0 });
+  return countNear(img, at.x - ox, at.y - oy, rgb, r, tol);
 }
 
 /** How many pixels of the (2r+1)² square around (x, y) are within `tol` of `rgb`. */

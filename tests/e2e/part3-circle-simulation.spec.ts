@@ -4,8 +4,7 @@
 import type { Page } from '@playwright/test';
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { colourDistance, countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
-import { decodePng, type Image } from './png.ts';
+import { colourDistance, countOnScreen, expect, hexToRgb, projectInTest, settle, type Shot, shotOf, test, waitForPane } from './fixtures.ts';
 
 const ORANGE = hexToRgb(LIGHT.output);
 const TEAL = hexToRgb(LIGHT.accent);
@@ -20,17 +19,10 @@ function expectedPoint(axis: V3, deg: number, tDeg: number): Vector3 {
 }
 
 /** A screenshot of the demo's panes only (quicker to take and decode than the viewport), read in page coordinates. */
-interface Shot {
-  img: Image;
-  ox: number;
-  oy: number;
-}
 async function shot(page: Page): Promise<Shot> {
   const panes = page.locator('#demo-circle-simulation .demo-panes');
   await panes.scrollIntoViewIfNeeded();
-  const box = (await panes.boundingBox())!;
-  const clip = { x: Math.floor(box.x), y: Math.floor(box.y), width: Math.ceil(box.width) + 1, height: Math.ceil(box.height) + 1 };
-  return { img: decodePng(await page.screenshot({ clip, scale: 'css' })), ox: clip.x, oy: clip.y };
+  return shotOf(page, (await panes.boundingBox())!);
 }
 
 function rgbAt(s: Shot, x: number, y: number): [number, number, number] {

@@ -6,23 +6,15 @@
 import type { Page } from '@playwright/test';
 import { deflateSync } from 'node:zlib';
 import { Matrix3, Matrix4, Vector3 } from 'three';
-import { expect, projectInTest, settle, test, waitForPane } from './fixtures.ts';
-import { decodePng, type Image } from './png.ts';
+import { expect, projectInTest, settle, type Shot, shotOf, test, waitForPane } from './fixtures.ts';
 
 const KEY = 'color-rotation/image';
 type Rect = { left: number; right: number; top: number; bottom: number };
 type V3 = [number, number, number];
 
-interface Shot {
-  img: Image;
-  ox: number;
-  oy: number;
-}
 /** A screenshot of the image pane only, read in page coordinates. */
 async function shot(page: Page): Promise<Shot> {
-  const box = (await page.locator('[data-pane="image"]').first().boundingBox())!;
-  const clip = { x: Math.floor(box.x), y: Math.floor(box.y), width: Math.ceil(box.width) + 1, height: Math.ceil(box.height) + 1 };
-  return { img: decodePng(await page.screenshot({ clip, scale: 'css' })), ox: clip.x, oy: clip.y };
+  return shotOf(page, (await page.locator('[data-pane="image"]').first().boundingBox())!);
 }
 function rgbAt(s: Shot, x: number, y: number): V3 {
   const i = ((Math.floor(y) - s.oy) * s.img.width + (Math.floor(x) - s.ox)) * 4;

@@ -2,7 +2,7 @@
 // view's camera put it, for settings made through the URL and through the real slider.
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countNear, countOnScreen, expect, hexToRgb, projectInTest, settle, shot, test, waitForPane } from './fixtures.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
 
 const ORANGE = hexToRgb(LIGHT.output);
 const KEY = 'rotate-vector/main';
@@ -21,8 +21,7 @@ function headPoint(w: Vector3): Vector3 {
 
 async function expectTipAt(page: import('@playwright/test').Page, w: Vector3, what: string): Promise<void> {
   const at = await projectInTest(page, KEY, headPoint(w));
-  const img = await shot(page);
-  const hits = countNear(img, at.x, at.y, ORANGE, 1, 45);
+  const hits = await countOnScreen(page, at, ORANGE, 1, 45);
   expect(hits, `${what}: orange pixels of w's head around (${at.x.toFixed(1)}, ${at.y.toFixed(1)})`).toBeGreaterThanOrEqual(5);
 }
 
