@@ -94,25 +94,28 @@ rows.push({
     return s;
   },
 });
+// Named, so that bench/code.mjs can ask V8 for their machine code (the one row short of its target).
+function hamiltonOutOurs(n: number): number {
+  let s = 0;
+  for (let i = 0; i < n; i++) {
+    Q.multiply(oursA[i & MASK] as Quat, oursB[(i + 7) & MASK] as Quat, oQ);
+    s += oQ[0] as number;
+  }
+  return s;
+}
+function hamiltonOutThree(n: number): number {
+  let s = 0;
+  for (let i = 0; i < n; i++) {
+    tQ.multiplyQuaternions(threeA[i & MASK] as THREE.Quaternion, threeB[(i + 7) & MASK] as THREE.Quaternion);
+    s += tQ.w;
+  }
+  return s;
+}
 rows.push({
   op: 'Hamilton product',
   variant: 'out',
-  ours: (n) => {
-    let s = 0;
-    for (let i = 0; i < n; i++) {
-      Q.multiply(oursA[i & MASK] as Quat, oursB[(i + 7) & MASK] as Quat, oQ);
-      s += oQ[0] as number;
-    }
-    return s;
-  },
-  three: (n) => {
-    let s = 0;
-    for (let i = 0; i < n; i++) {
-      tQ.multiplyQuaternions(threeA[i & MASK] as THREE.Quaternion, threeB[(i + 7) & MASK] as THREE.Quaternion);
-      s += tQ.w;
-    }
-    return s;
-  },
+  ours: hamiltonOutOurs,
+  three: hamiltonOutThree,
   gl: (n) => {
     let s = 0;
     for (let i = 0; i < n; i++) {
