@@ -3,7 +3,7 @@
 // reaches and changes a demo; canvases have text alternatives; phones get no sideways scroll,
 // 44-pixel controls, equations that scroll in their own box, and a swipe over a demo scrolls.
 import type { Page } from '@playwright/test';
-import { axe, DEMO_IDS, expect, mountAll, settle, strictPolicy, test, waitForPane } from './fixtures.ts';
+import { axe, DEMO_IDS, expect, expectInsideSections, mountAll, settle, strictPolicy, test, waitForPane } from './fixtures.ts';
 
 /** axe on the page as it is, in the light scheme, and its colours again in the dark one. */
 async function axeBothSchemes(page: Page, what: string): Promise<void> {
@@ -134,11 +134,12 @@ test('the 3D view: the canvas is hidden from assistive technology, each view has
 test.describe('phones', () => {
   test.use(PHONE);
 
-  test('the article: no sideways scroll, controls at least 44 px tall, wide equations scroll in their own box', async ({ page }) => {
+  test('the article: no sideways scroll, controls at least 44 px tall, wide equations scroll in their own box, every demo inside its section', async ({ page }) => {
     test.setTimeout(120_000);
     await page.goto('index.html');
     await mountAll(page);
     await expectPhoneLayout(page, 'the article');
+    await expectInsideSections(page, 'the article on a phone');
     const wide = await page.evaluate(() =>
       [...document.querySelectorAll<HTMLElement>('.eq')].map((eq) => ({ scroll: eq.scrollWidth > eq.clientWidth, overflowX: getComputedStyle(eq).overflowX, right: eq.getBoundingClientRect().right })),
     );

@@ -1,6 +1,6 @@
 // The whole article on the production build, served with the strict Content-Security-Policy to a
 // reader who prefers reduced motion, scrolled through once, and everything measured on the way: the
-// weight budgets (printed every run), one WebGL2 context for every demo, a drawn pixel of the
+// weight budgets (printed every run), every demo inside its section, one WebGL2 context for every demo, a drawn pixel of the
 // expected colour, nothing drawn while idle or on its own, nothing drawn out of sight, axe in both
 // colour schemes, zero policy violations and zero requests to other hosts. Budgets: JavaScript
 // before the text and first equation ≤ 40 KB gzipped; all JavaScript of the article ≤ 250 KB; the
@@ -10,7 +10,7 @@ import { join, resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { axe, contexts, countOnScreen, expect, hexToRgb, projectInTest, scrollThrough, strictPolicy, test, waitForPane, waitForQuiet } from './fixtures.ts';
+import { axe, contexts, countOnScreen, expect, expectInsideSections, hexToRgb, projectInTest, scrollThrough, strictPolicy, test, waitForPane, waitForQuiet } from './fixtures.ts';
 
 const DIST = resolve(process.env.E2E_DIST ?? 'dist');
 const KB = 1000;
@@ -66,6 +66,9 @@ test('the article scrolled through: weight within budget, one WebGL2 context, dr
   );
   expect(firstLoad).toBeLessThanOrEqual(500 * KB);
   expect(js).toBeLessThanOrEqual(250 * KB);
+
+  // On a laptop's screen the demos are wider than the text, and still inside their sections.
+  await expectInsideSections(page, 'the article at 1280 px');
 
   // One context for every demo, on one canvas that assistive technology does not see.
   expect(await contexts(page)).toEqual({ webgl: 0, webgl2: 1 });

@@ -194,6 +194,25 @@ export async function mountAll(page: Page): Promise<void> {
   );
 }
 
+/**
+ * Nothing in the article reaches outside its section's box: a section contains its paint (content-visibility),
+ * so whatever did would be cut off where the section ends, as the demos' overhang on a wide screen once was.
+ */
+export async function expectInsideSections(page: Page, what: string): Promise<void> {
+  const outside = await page.evaluate(() =>
+    [...document.querySelectorAll<HTMLElement>('main > section')].flatMap((section) => {
+      const box = section.getBoundingClientRect();
+      return [...section.children]
+        .filter((el) => {
+          const r = el.getBoundingClientRect();
+          return r.width > 0 && (r.left < box.left - 0.5 || r.right > box.right + 0.5);
+        })
+        .map((el) => `${el.tagName.toLowerCase()}#${el.id} in section#${section.id}`);
+    }),
+  );
+  expect(outside, `${what}: cut off at the edge of their section`).toEqual([]);
+}
+
 /** The demo ids of src/demos/registry.ts (read as text: the definitions import CSS, which Node cannot). */
 export const DEMO_IDS: readonly string[] = [
   ...readFileSync(new URL('../../src/demos/registry.ts', import.meta.url), 'utf8').matchAll(/^\s*'?([a-z][a-z0-9-]*)'?: \(\) => import\(/gm),
