@@ -28,7 +28,7 @@ import {
 import { rotateVectors, scale3, type Vec3 } from '../../math/index.ts';
 import { toVector3 } from '../../stage/adapter.ts';
 import { currentPalette } from '../../stage/palette.ts';
-import { Arrow, circle, marker, textLabel, Trail } from '../../stage/primitives/index.ts';
+import { Arrow, circle, marker, setLabelAnchor, textLabel, Trail } from '../../stage/primitives/index.ts';
 import type { DemoView, Pane } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
 import { pathPoints, type CircleSimulationOutputs, type CircleSimulationParams } from './index.ts';
@@ -181,6 +181,7 @@ export function createView({ track }: ViewTools): DemoView<CircleSimulationParam
       const [x, y, z] = o.w;
       point.position.set(x, y, z);
       pointLabel.position.set(x + 0.14, y + 0.14, z);
+      setLabelAnchor(pointLabel, x, y, z);
 
       dropPositions.set([x, y, z, x, FLOOR, z]);
       (dropGeometry.getAttribute('position') as BufferAttribute).needsUpdate = true;

@@ -22,7 +22,9 @@ import {
   SpriteMaterial,
   SRGBColorSpace,
   Vector3,
+  Vector4,
 } from 'three';
+import type { Camera, WebGLRenderer } from 'three';
 import type { Vec3 } from '../../math/index.ts';
 
 export type Track = <T>(resource: T) => T;
@@ -32,19 +34,67 @@ const tmpA = new Vector3();
 const tmpB = new Vector3();
 const tmpQ = new Quaternion();
 
-/** A text label that always faces the camera; `height` is its height in world units. */
+/** The least font size, in CSS pixels, a label is drawn at: in a phone's small views a world-sized label would shrink
+ * below reading size, so it grows to this instead (views large enough draw it at its world size). */
+export const MIN_LABEL_CSS_PX = 14;
+const LABEL_FONT_PX = 64;
+const LABEL_PAD_PX = 24;
+const labelViewport = new Vector4();
+const labelAt = new Vector3();
+const labelAnchors = new WeakMap<Sprite, Vector3>();
+
+/** Says which point (in the label's parent's space) a label names: a label that grows to stay readable moves away
+ * from that point as far as it grew, so that it does not cover what it names. */
+export function setLabelAnchor(label: Sprite, x: number, y: number, z: number): void {
+  const anchor = labelAnchors.get(label);
+  if (anchor) anchor.set(x, y, z);
+  else labelAnchors.set(label, new Vector3(x, y, z));
+}
+
+/** Before each draw: the label at its world height, or larger where its font would be under MIN_LABEL_CSS_PX (and
+ * moved away from its anchor by as much as it grew). Changes only the label's scale and this draw's matrix. */
+function keepReadable(sprite: Sprite, renderer: WebGLRenderer, camera: Camera, baseX: number, baseY: number): void {
+  const m = sprite.matrixWorld.elements;
+  const boostNow = sprite.scale.y / baseY;
+  const worldHeight = Math.hypot(m[4] as number, m[5] as number, m[6] as number) / boostNow;
+  labelAt.setFromMatrixPosition(sprite.matrixWorld).applyMatrix4(camera.matrixWorldInverse);
+  const p = camera.projectionMatrix.elements;
+  const w = (p[11] as number) * labelAt.z + (p[15] as number);
+  if (!(w > 0) || !(worldHeight > 0)) return;
+  renderer.getCurrentViewport(labelViewport);
+  const devicePx = (worldHeight * (p[5] as number) * labelViewport.w) / (2 * w);
+  const minPx = ((MIN_LABEL_CSS_PX * (LABEL_FONT_PX + LABEL_PAD_PX)) / LABEL_FONT_PX) * renderer.getPixelRatio();
+  const boost = devicePx < minPx ? minPx / devicePx : 1;
+  if (boost === 1 && boostNow === 1) return;
+  sprite.scale.set(baseX * boost, baseY * boost, 1);
+  const anchor = labelAnchors.get(sprite);
+  labelAt.copy(sprite.position);
+  if (anchor) {
+    // Keep the gap between the label's edge and its anchor: move out by the growth of half its height.
+    const away = labelAt.sub(anchor);
+    const gap = away.length();
+    if (gap > 0) away.multiplyScalar(1 + ((boost - 1) * baseY) / 2 / gap);
+    away.add(anchor);
+  }
+  sprite.matrix.compose(labelAt, sprite.quaternion, sprite.scale);
+  if (sprite.parent) sprite.matrixWorld.multiplyMatrices(sprite.parent.matrixWorld, sprite.matrix);
+  else sprite.matrixWorld.copy(sprite.matrix);
+}
+
+/** A text label that always faces the camera; `height` is its height in world units (at least MIN_LABEL_CSS_PX on
+ * screen). */
 export function textLabel(track: Track, text: string, color: string, height = 0.18, halo = 'rgba(255,255,255,0.85)'): Sprite {
   const canvas = document.createElement('canvas');
   const ctx = canvas.getContext('2d');
-  const fontPx = 64;
+  const fontPx = LABEL_FONT_PX;
   const font = `italic 600 ${fontPx}px "Times New Roman", "STIX Two Text", Georgia, serif`;
   let width = fontPx;
   if (ctx) {
     ctx.font = font;
-    width = Math.ceil(ctx.measureText(text).width) + 24;
+    width = Math.ceil(ctx.measureText(text).width) + LABEL_PAD_PX;
   }
   canvas.width = Math.max(width, 32);
-  canvas.height = fontPx + 24;
+  canvas.height = fontPx + LABEL_PAD_PX;
   if (ctx) {
     ctx.font = font;
     ctx.textAlign = 'center';
@@ -61,7 +111,9 @@ export function textLabel(track: Track, text: string, color: string, height = 0.
   const material = track(new SpriteMaterial({ map: texture, depthTest: false, transparent: true }));
   const sprite = new Sprite(material);
   sprite.renderOrder = 10;
-  sprite.scale.set((height * canvas.width) / canvas.height, height, 1);
+  const baseX = (height * canvas.width) / canvas.height;
+  sprite.scale.set(baseX, height, 1);
+  sprite.onBeforeRender = (renderer, _scene, camera) => keepReadable(sprite, renderer, camera, baseX, height);
   return sprite;
 }
 
@@ -117,7 +169,10 @@ export class Arrow extends Group {
     this.shaft.scale.set(1, Math.max(length - headLength, 1e-6), 1);
     this.head.position.set(0, length, 0);
     this.head.scale.set(1, headLength / this.headLength, 1);
-    if (this.label) this.label.position.set(0, length + 0.16, 0);
+    if (this.label) {
+      this.label.position.set(0, length + 0.16, 0);
+      setLabelAnchor(this.label, 0, length, 0);
+    }
     return this;
   }
 }
