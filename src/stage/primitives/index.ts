@@ -44,7 +44,7 @@ const labelAt = new Vector3();
 const labelAnchors = new WeakMap<Sprite, Vector3>();
 
 /** Says which point (in the label's parent's space) a label names: a label that grows to stay readable moves away
- * from that point as far as it grew, so that it does not cover what it names. */
+ * from that point so that the gap between its edge and the point stays, and it does not cover what it names. */
 export function setLabelAnchor(label: Sprite, x: number, y: number, z: number): void {
   const anchor = labelAnchors.get(label);
   if (anchor) anchor.set(x, y, z);
@@ -52,8 +52,9 @@ export function setLabelAnchor(label: Sprite, x: number, y: number, z: number): 
 }
 
 /** Before each draw: the label at its world height, or larger where its font would be under MIN_LABEL_CSS_PX (and
- * moved away from its anchor by as much as it grew). Changes only the label's scale and this draw's matrix. */
-function keepReadable(sprite: Sprite, renderer: WebGLRenderer, camera: Camera, baseX: number, baseY: number): void {
+ * moved away from its anchor, if it has one, by half its growth). Changes only the label's scale and this draw's
+ * matrix. Each label made by textLabel runs it from onBeforeRender; exported for its unit test. */
+export function keepReadable(sprite: Sprite, renderer: WebGLRenderer, camera: Camera, baseX: number, baseY: number): void {
   const m = sprite.matrixWorld.elements;
   const boostNow = sprite.scale.y / baseY;
   const worldHeight = Math.hypot(m[4] as number, m[5] as number, m[6] as number) / boostNow;

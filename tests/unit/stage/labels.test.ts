@@ -1,0 +1,72 @@
+// 3D labels keep a readable size: keepReadable, which every textLabel runs before it is drawn, against a
+// perspective camera and a stand-in renderer that reports a view's size and pixel ratio.
+import { Group, PerspectiveCamera, Sprite, Vector3, Vector4 } from 'three';
+import type { WebGLRenderer } from 'three';
+import { describe, expect, it } from 'vitest';
+import { keepReadable, MIN_LABEL_CSS_PX, setLabelAnchor } from '../../../src/stage/primitives/index.ts';
+
+const FONT_SHARE = 64 / 88; // textLabel's font size over its canvas height
+
+function renderer(viewHeightCss: number, ratio: number): WebGLRenderer {
+  return {
+    getCurrentViewport: (v: Vector4) => v.set(0, 0, viewHeightCss * 1.5 * ratio, viewHeightCss * ratio),
+    getPixelRatio: () => ratio,
+  } as unknown as WebGLRenderer;
+}
+
+/** A label of world height 0.2 at (x, y, 0), seen from 5 units away with a 40° field of view. */
+function scene(x = 0, y = 0): { label: Sprite; camera: PerspectiveCamera; parent: Group } {
+  const parent = new Group();
+  const label = new Sprite();
+  label.scale.set(0.3, 0.2, 1);
+  label.position.set(x, y, 0);
+  parent.add(label);
+  const camera = new PerspectiveCamera(40, 1.5, 0.1, 100);
+  camera.position.set(0, 0, 5);
+  camera.updateMatrixWorld();
+  parent.updateMatrixWorld(true);
+  return { label, camera, parent };
+}
+
+/** The label's font size on screen, in CSS px, as drawn with its current world matrix. */
+function fontCssPx(label: Sprite, camera: PerspectiveCamera, viewHeightCss: number): number {
+  const worldHeight = new Vector3().setFromMatrixScale(label.matrixWorld).y;
+  const depth = -new Vector3().setFromMatrixPosition(label.matrixWorld).applyMatrix4(camera.matrixWorldInverse).z;
+  const visible = 2 * depth * Math.tan((camera.fov * Math.PI) / 360);
+  return (worldHeight / visible) * viewHeightCss * FONT_SHARE;
+}
+
+describe('keepReadable', () => {
+  it('leaves a label alone in a view where it is already large enough', () => {
+    const { label, camera } = scene();
+    expect(fontCssPx(label, camera, 600)).toBeGreaterThan(MIN_LABEL_CSS_PX);
+    keepReadable(label, renderer(600, 2), camera, 0.3, 0.2);
+    expect(label.scale.toArray()).toEqual([0.3, 0.2, 1]);
+  });
+
+  it('grows a label to the least font size in a small view, at any pixel ratio, and back when the view grows', () => {
+    for (const ratio of [1, 2, 3]) {
+      const { label, camera } = scene();
+      expect(fontCssPx(label, camera, 150)).toBeLessThan(MIN_LABEL_CSS_PX);
+      keepReadable(label, renderer(150, ratio), camera, 0.3, 0.2);
+      expect(fontCssPx(label, camera, 150)).toBeCloseTo(MIN_LABEL_CSS_PX, 6);
+      expect(label.scale.x / label.scale.y).toBeCloseTo(1.5, 12);
+      keepReadable(label, renderer(600, ratio), camera, 0.3, 0.2);
+      expect(label.scale.toArray()).toEqual([0.3, 0.2, 1]);
+    }
+  });
+
+  it('moves a grown label away from its anchor by half its growth, keeping the gap to what it names', () => {
+    const { label, camera } = scene(0, 1.16);
+    setLabelAnchor(label, 0, 1, 0);
+    keepReadable(label, renderer(150, 2), camera, 0.3, 0.2);
+    const grown = label.scale.y;
+    expect(grown).toBeGreaterThan(0.2);
+    const at = new Vector3().setFromMatrixPosition(label.matrixWorld);
+    // Its lower edge is as far above the anchor as before: 0.16 − 0.1 = 0.06.
+    expect(at.y - grown / 2 - 1).toBeCloseTo(0.06, 12);
+    expect(at.x).toBeCloseTo(0, 12);
+    // Its own position (which the view sets) is untouched.
+    expect(label.position.y).toBe(1.16);
+  });
+});
