@@ -52,8 +52,9 @@ export function setLabelAnchor(label: Sprite, x: number, y: number, z: number): 
 }
 
 /** Before each draw: the label at its world height, or larger where its font would be under MIN_LABEL_CSS_PX (and
- * moved away from its anchor, if it has one, by half its growth). Changes only the label's scale and this draw's
- * matrix. Each label made by textLabel runs it from onBeforeRender; exported for its unit test. */
+ * moved away from its anchor, if it has one, by half its growth); then, if it is partly out of the view, moved in
+ * until all of it shows. Changes only the label's scale and this draw's matrix. Each label made by textLabel runs it
+ * from onBeforeRender; exported for its unit test. */
 export function keepReadable(sprite: Sprite, renderer: WebGLRenderer, camera: Camera, baseX: number, baseY: number): void {
   const m = sprite.matrixWorld.elements;
   const boostNow = sprite.scale.y / baseY;
@@ -66,20 +67,52 @@ export function keepReadable(sprite: Sprite, renderer: WebGLRenderer, camera: Ca
   const devicePx = (worldHeight * (p[5] as number) * labelViewport.w) / (2 * w);
   const minPx = ((MIN_LABEL_CSS_PX * (LABEL_FONT_PX + LABEL_PAD_PX)) / LABEL_FONT_PX) * renderer.getPixelRatio();
   const boost = devicePx < minPx ? minPx / devicePx : 1;
-  if (boost === 1 && boostNow === 1) return;
-  sprite.scale.set(baseX * boost, baseY * boost, 1);
-  const anchor = labelAnchors.get(sprite);
-  labelAt.copy(sprite.position);
-  if (anchor) {
-    // Keep the gap between the label's edge and its anchor: move out by the growth of half its height.
-    const away = labelAt.sub(anchor);
-    const gap = away.length();
-    if (gap > 0) away.multiplyScalar(1 + ((boost - 1) * baseY) / 2 / gap);
-    away.add(anchor);
+  if (boost !== 1 || boostNow !== 1) {
+    sprite.scale.set(baseX * boost, baseY * boost, 1);
+    const anchor = labelAnchors.get(sprite);
+    labelAt.copy(sprite.position);
+    if (anchor) {
+      // Keep the gap between the label's edge and its anchor: move out by the growth of half its height.
+      const away = labelAt.sub(anchor);
+      const gap = away.length();
+      if (gap > 0) away.multiplyScalar(1 + ((boost - 1) * baseY) / 2 / gap);
+      away.add(anchor);
+    }
+    sprite.matrix.compose(labelAt, sprite.quaternion, sprite.scale);
+    if (sprite.parent) sprite.matrixWorld.multiplyMatrices(sprite.parent.matrixWorld, sprite.matrix);
+    else sprite.matrixWorld.copy(sprite.matrix);
   }
-  sprite.matrix.compose(labelAt, sprite.quaternion, sprite.scale);
-  if (sprite.parent) sprite.matrixWorld.multiplyMatrices(sprite.parent.matrixWorld, sprite.matrix);
-  else sprite.matrixWorld.copy(sprite.matrix);
+  keepInView(sprite, camera);
+}
+
+/** Moves a label that is partly out of its view (past an edge by less than its size) in, until all of it shows. */
+function keepInView(sprite: Sprite, camera: Camera): void {
+  const m = sprite.matrixWorld.elements;
+  const p = camera.projectionMatrix.elements;
+  const c = labelAt.setFromMatrixPosition(sprite.matrixWorld).applyMatrix4(camera.matrixWorldInverse);
+  const w = (p[11] as number) * c.z + (p[15] as number);
+  if (!(w > 0)) return;
+  // Sprites face the camera: in view space the label is a rectangle of its world width and height.
+  const halfX = ((p[0] as number) * Math.hypot(m[0] as number, m[1] as number, m[2] as number)) / 2 / w;
+  const halfY = ((p[5] as number) * Math.hypot(m[4] as number, m[5] as number, m[6] as number)) / 2 / w;
+  const ndcX = ((p[0] as number) * c.x + (p[8] as number) * c.z + (p[12] as number)) / w;
+  const ndcY = ((p[5] as number) * c.y + (p[9] as number) * c.z + (p[13] as number)) / w;
+  const dx = inward(ndcX, halfX);
+  const dy = inward(ndcY, halfY);
+  if (dx === 0 && dy === 0) return;
+  c.x += (dx * w) / (p[0] as number);
+  c.y += (dy * w) / (p[5] as number);
+  c.applyMatrix4(camera.matrixWorld);
+  sprite.matrixWorld.setPosition(c);
+}
+
+/** How far (in normalised device coordinates) a label centred at `at`, `half` wide each side, must move to lie
+ * within [−1, 1]: 0 if it does, or if it is wholly out of sight or wider than the view. */
+function inward(at: number, half: number): number {
+  if (half >= 1 || at - half >= 1 || at + half <= -1) return 0;
+  if (at + half > 1) return 1 - half - at;
+  if (at - half < -1) return -1 + half - at;
+  return 0;
 }
 
 /** A text label that always faces the camera; `height` is its height in world units (at least MIN_LABEL_CSS_PX on

@@ -1,5 +1,5 @@
-// 3D labels keep a readable size: keepReadable, which every textLabel runs before it is drawn, against a
-// perspective camera and a stand-in renderer that reports a view's size and pixel ratio.
+// 3D labels keep a readable size and stay in their view: keepReadable, which every textLabel runs before it is
+// drawn, against a perspective camera and a stand-in renderer that reports a view's size and pixel ratio.
 import { Group, PerspectiveCamera, Sprite, Vector3, Vector4 } from 'three';
 import type { WebGLRenderer } from 'three';
 import { describe, expect, it } from 'vitest';
@@ -68,5 +68,23 @@ describe('keepReadable', () => {
     expect(at.x).toBeCloseTo(0, 12);
     // Its own position (which the view sets) is untouched.
     expect(label.position.y).toBe(1.16);
+  });
+
+  it('moves a label that is partly out of the view in until all of it shows, and leaves one wholly out of sight', () => {
+    const halfView = 5 * Math.tan((20 * Math.PI) / 180); // half the height the camera sees at the label's depth
+    const { label, camera } = scene(0.5, halfView - 0.02); // its top edge 0.08 past the view's
+    keepReadable(label, renderer(600, 1), camera, 0.3, 0.2);
+    const at = new Vector3().setFromMatrixPosition(label.matrixWorld);
+    expect(at.y + 0.1).toBeCloseTo(halfView, 9);
+    expect(at.x).toBeCloseTo(0.5, 12);
+    expect(label.position.y).toBe(halfView - 0.02);
+
+    const gone = scene(0, halfView + 0.2); // its bottom edge above the view
+    keepReadable(gone.label, renderer(600, 1), gone.camera, 0.3, 0.2);
+    expect(new Vector3().setFromMatrixPosition(gone.label.matrixWorld).y).toBe(halfView + 0.2);
+
+    const inside = scene(0, 0.5);
+    keepReadable(inside.label, renderer(600, 1), inside.camera, 0.3, 0.2);
+    expect(new Vector3().setFromMatrixPosition(inside.label.matrixWorld).y).toBe(0.5);
   });
 });
