@@ -41,6 +41,7 @@ const LABEL_FONT_PX = 64;
 const LABEL_PAD_PX = 24;
 const labelViewport = new Vector4();
 const labelAt = new Vector3();
+const anchorAt = new Vector3();
 const labelAnchors = new WeakMap<Sprite, Vector3>();
 
 /** Says which point (in the label's parent's space) a label names: a label that grows to stay readable moves away
@@ -52,8 +53,8 @@ export function setLabelAnchor(label: Sprite, x: number, y: number, z: number): 
 }
 
 /** Before each draw: the label at its world height, or larger where its font would be under MIN_LABEL_CSS_PX (and
- * moved away from its anchor, if it has one, by half its growth); then, if it is partly out of the view, moved in
- * until all of it shows. Changes only the label's scale and this draw's matrix. Each label made by textLabel runs it
+ * moved away from its anchor, if it has one, by half its growth); then, if it is partly out of the view, or out of it
+ * while what it names is in it, moved in until all of it shows. Changes only the label's scale and this draw's matrix. Each label made by textLabel runs it
  * from onBeforeRender; exported for its unit test. */
 export function keepReadable(sprite: Sprite, renderer: WebGLRenderer, camera: Camera, baseX: number, baseY: number): void {
   const m = sprite.matrixWorld.elements;
@@ -85,7 +86,8 @@ export function keepReadable(sprite: Sprite, renderer: WebGLRenderer, camera: Ca
   keepInView(sprite, camera);
 }
 
-/** Moves a label that is partly out of its view (past an edge by less than its size) in, until all of it shows. */
+/** Moves a label that is partly out of its view (past an edge by less than its size), or whose anchor is in the view
+ * (or within the label's size of it), in until all of it shows. */
 function keepInView(sprite: Sprite, camera: Camera): void {
   const m = sprite.matrixWorld.elements;
   const p = camera.projectionMatrix.elements;
@@ -97,8 +99,10 @@ function keepInView(sprite: Sprite, camera: Camera): void {
   const halfY = ((p[5] as number) * Math.hypot(m[4] as number, m[5] as number, m[6] as number)) / 2 / w;
   const ndcX = ((p[0] as number) * c.x + (p[8] as number) * c.z + (p[12] as number)) / w;
   const ndcY = ((p[5] as number) * c.y + (p[9] as number) * c.z + (p[13] as number)) / w;
-  const dx = inward(ndcX, halfX);
-  const dy = inward(ndcY, halfY);
+  // What the label names is on screen, or within a label's size of it (an arrow's tip at the very edge).
+  const named = anchorInView(sprite, camera, 2 * halfX, 2 * halfY);
+  const dx = inward(ndcX, halfX, named);
+  const dy = inward(ndcY, halfY, named);
   if (dx === 0 && dy === 0) return;
   c.x += (dx * w) / (p[0] as number);
   c.y += (dy * w) / (p[5] as number);
@@ -106,10 +110,21 @@ function keepInView(sprite: Sprite, camera: Camera): void {
   sprite.matrixWorld.setPosition(c);
 }
 
+/** Whether the point a label names is in its view, or past an edge by less than the margin (in normalised device
+ * coordinates); false for a label without an anchor. */
+function anchorInView(sprite: Sprite, camera: Camera, marginX: number, marginY: number): boolean {
+  const anchor = labelAnchors.get(sprite);
+  if (!anchor) return false;
+  const a = anchorAt.copy(anchor);
+  if (sprite.parent) a.applyMatrix4(sprite.parent.matrixWorld);
+  a.project(camera);
+  return Math.abs(a.x) <= 1 + marginX && Math.abs(a.y) <= 1 + marginY && Math.abs(a.z) <= 1;
+}
+
 /** How far (in normalised device coordinates) a label centred at `at`, `half` wide each side, must move to lie
- * within [−1, 1]: 0 if it does, or if it is wholly out of sight or wider than the view. */
-function inward(at: number, half: number): number {
-  if (half >= 1 || at - half >= 1 || at + half <= -1) return 0;
+ * within [−1, 1]: 0 if it does, if it is wider than the view, or if it is wholly out of sight and `always` is false. */
+function inward(at: number, half: number, always: boolean): number {
+  if (half >= 1 || (!always && (at - half >= 1 || at + half <= -1))) return 0;
   if (at + half > 1) return 1 - half - at;
   if (at - half < -1) return -1 + half - at;
   return 0;

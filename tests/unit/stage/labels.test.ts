@@ -87,4 +87,17 @@ describe('keepReadable', () => {
     keepReadable(inside.label, renderer(600, 1), inside.camera, 0.3, 0.2);
     expect(new Vector3().setFromMatrixPosition(inside.label.matrixWorld).y).toBe(0.5);
   });
+
+  it('brings in a label wholly out of the view when what it names is in the view, or at its very edge', () => {
+    const halfView = 5 * Math.tan((20 * Math.PI) / 180);
+    const { label, camera } = scene(0, halfView + 0.2); // wholly above the view, 0.16 above its anchor
+    setLabelAnchor(label, 0, halfView + 0.04, 0); // an arrow's tip just past the top edge
+    keepReadable(label, renderer(600, 1), camera, 0.3, 0.2);
+    expect(new Vector3().setFromMatrixPosition(label.matrixWorld).y + 0.1).toBeCloseTo(halfView, 9);
+
+    const far = scene(0, halfView + 1.2);
+    setLabelAnchor(far.label, 0, halfView + 1, 0); // its anchor well out of sight
+    keepReadable(far.label, renderer(600, 1), far.camera, 0.3, 0.2);
+    expect(new Vector3().setFromMatrixPosition(far.label.matrixWorld).y).toBe(halfView + 1.2);
+  });
 });
