@@ -53,9 +53,9 @@ export function setLabelAnchor(label: Sprite, x: number, y: number, z: number): 
 }
 
 /** Before each draw: the label at its world height, or larger where its font would be under MIN_LABEL_CSS_PX (and
- * moved away from its anchor, if it has one, by half its growth); then, if it is partly out of the view, or out of it
- * while what it names is in it, moved in until all of it shows. Changes only the label's scale and this draw's matrix. Each label made by textLabel runs it
- * from onBeforeRender; exported for its unit test. */
+ * moved away from its anchor, if it has one, by half its growth); then, if it is partly out of the view, or out of
+ * it while what it names is in it, moved in until all of it shows. Changes only the label's scale and this draw's
+ * matrix. Each label made by textLabel runs it from onBeforeRender; exported for its unit test. */
 export function keepReadable(sprite: Sprite, renderer: WebGLRenderer, camera: Camera, baseX: number, baseY: number): void {
   const m = sprite.matrixWorld.elements;
   const boostNow = sprite.scale.y / baseY;
@@ -94,11 +94,16 @@ function keepInView(sprite: Sprite, camera: Camera): void {
   const c = labelAt.setFromMatrixPosition(sprite.matrixWorld).applyMatrix4(camera.matrixWorldInverse);
   const w = (p[11] as number) * c.z + (p[15] as number);
   if (!(w > 0)) return;
-  // Sprites face the camera: in view space the label is a rectangle of its world width and height.
-  const halfX = ((p[0] as number) * Math.hypot(m[0] as number, m[1] as number, m[2] as number)) / 2 / w;
-  const halfY = ((p[5] as number) * Math.hypot(m[4] as number, m[5] as number, m[6] as number)) / 2 / w;
-  const ndcX = ((p[0] as number) * c.x + (p[8] as number) * c.z + (p[12] as number)) / w;
-  const ndcY = ((p[5] as number) * c.y + (p[9] as number) * c.z + (p[13] as number)) / w;
+  // Sprites face the camera: in view space the label is a rectangle of its world width and height, placed by its
+  // `center` (the point of the rectangle at its position; 0.5, 0.5 unless a view says otherwise).
+  const width = Math.hypot(m[0] as number, m[1] as number, m[2] as number);
+  const height = Math.hypot(m[4] as number, m[5] as number, m[6] as number);
+  const midX = c.x + (0.5 - sprite.center.x) * width;
+  const midY = c.y + (0.5 - sprite.center.y) * height;
+  const halfX = ((p[0] as number) * width) / 2 / w;
+  const halfY = ((p[5] as number) * height) / 2 / w;
+  const ndcX = ((p[0] as number) * midX + (p[8] as number) * c.z + (p[12] as number)) / w;
+  const ndcY = ((p[5] as number) * midY + (p[9] as number) * c.z + (p[13] as number)) / w;
   // What the label names is on screen, or within a label's size of it (an arrow's tip at the very edge).
   const named = anchorInView(sprite, camera, 2 * halfX, 2 * halfY);
   const dx = inward(ndcX, halfX, named);

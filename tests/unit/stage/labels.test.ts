@@ -100,4 +100,13 @@ describe('keepReadable', () => {
     keepReadable(far.label, renderer(600, 1), far.camera, 0.3, 0.2);
     expect(new Vector3().setFromMatrixPosition(far.label.matrixWorld).y).toBe(halfView + 1.2);
   });
+
+  it('reckons with where a label sits on its position (its center): one drawn to the right of it', () => {
+    const halfView = 5 * Math.tan((20 * Math.PI) / 180);
+    const halfWidth = halfView * 1.5;
+    const { label, camera } = scene(halfWidth - 0.2, 0); // its position 0.2 in from the right edge
+    label.center.set(0, 0.5); // the label starts at its position and runs 0.3 to the right: 0.1 out of the view
+    keepReadable(label, renderer(600, 1), camera, 0.3, 0.2);
+    expect(new Vector3().setFromMatrixPosition(label.matrixWorld).x + 0.3).toBeCloseTo(halfWidth, 9);
+  });
 });
