@@ -79,21 +79,21 @@ export function prefersReducedMotion(): boolean {
 
 let overflowWatcher: ResizeObserver | null = null;
 let contentWatcher: MutationObserver | null = null;
-const scrollBoxes = new WeakSet<Element>();
+const scrollBoxes = new WeakMap<Element, string>();
 /**
  * Makes a box that scrolls sideways (a wide equation) reachable from the keyboard: it takes a tab
  * stop only while its content is wider than it is. Checked when the box is resized and when anything
  * inside it changes (a live equation typeset anew), in the ResizeObserver's turn, without forcing a
- * layout.
+ * layout. While it scrolls it is a group named by `label`.
  */
-export function keyboardScrollable<T extends HTMLElement>(el: T): T {
+export function keyboardScrollable<T extends HTMLElement>(el: T, label = 'Wide formula: scroll sideways'): T {
   overflowWatcher ??= new ResizeObserver((entries) => {
     for (const entry of entries) {
       const box = entry.target as HTMLElement;
       if (box.scrollWidth > box.clientWidth + 1) {
         box.tabIndex = 0;
         if (!box.hasAttribute('role')) box.setAttribute('role', 'group');
-        if (!box.hasAttribute('aria-label')) box.setAttribute('aria-label', 'Wide formula: scroll sideways');
+        if (!box.hasAttribute('aria-label')) box.setAttribute('aria-label', scrollBoxes.get(box) ?? 'Scroll sideways');
       } else {
         box.removeAttribute('tabindex');
       }
@@ -112,7 +112,7 @@ export function keyboardScrollable<T extends HTMLElement>(el: T): T {
       overflowWatcher!.observe(box);
     }
   });
-  scrollBoxes.add(el);
+  scrollBoxes.set(el, label);
   overflowWatcher.observe(el);
   contentWatcher.observe(el, { childList: true, subtree: true, characterData: true });
   return el;

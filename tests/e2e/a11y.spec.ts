@@ -13,17 +13,35 @@ async function axeBothSchemes(page: Page, what: string): Promise<void> {
   await axe(page, `${what} (dark)`, true);
 }
 
-/** A phone's checks on the page as it is: no sideways scroll, and every control at least 44 px tall. */
+/**
+ * A phone's checks on the page as it is: no sideways scroll, nothing cut off at the screen's right edge (the page
+ * clips what reaches past it, so a scroll width alone would not show it: only a box that scrolls may hold something
+ * wider than the screen), and every control at least 44 px tall.
+ */
 async function expectPhoneLayout(page: Page, what: string): Promise<void> {
   const overflow = await page.evaluate(() => {
     const width = document.documentElement.clientWidth;
+    // Sections off screen skip their layout (content-visibility): lay them all out for the measure.
+    for (const s of document.querySelectorAll<HTMLElement>('main > section')) s.style.contentVisibility = 'visible';
+    const inScrollBox = (el: Element): boolean => {
+      for (let box = el.parentElement; box && box !== document.body; box = box.parentElement) {
+        if (getComputedStyle(box).overflowX !== 'visible') return box.getBoundingClientRect().right <= width + 0.5;
+      }
+      return false;
+    };
     const culprits = [...document.querySelectorAll<HTMLElement>('body *')]
-      .filter((el) => el.getBoundingClientRect().right > width + 0.5 && !el.closest('.eq, .table-scroll, .readout-value, .code-block, .stage-layer, .embed-preview'))
-      .slice(0, 3)
-      .map((el) => `${el.tagName.toLowerCase()}.${el.className} in #${el.closest('[id]')?.id}`);
+      .filter((el) => {
+        const r = el.getBoundingClientRect();
+        return r.width > 0 && r.right > width + 0.5 && !el.closest('.stage-layer') && !inScrollBox(el);
+      })
+      .filter((el) => !(el.parentElement!.getBoundingClientRect().right > width + 0.5) || el.parentElement === document.body)
+      .slice(0, 5)
+      .map((el) => `${el.tagName.toLowerCase()}.${el.className} in #${el.closest('[id]')?.id}: “${el.textContent?.slice(0, 40)}” ends at ${el.getBoundingClientRect().right.toFixed(0)} px`);
+    for (const s of document.querySelectorAll<HTMLElement>('main > section')) s.style.contentVisibility = '';
     return { by: document.documentElement.scrollWidth - width, culprits };
   });
-  expect(overflow.by, `${what} scrolls sideways by ${overflow.by}px: ${overflow.culprits.join('; ')}`).toBeLessThanOrEqual(0);
+  expect(overflow.by, `${what} scrolls sideways by ${overflow.by}px`).toBeLessThanOrEqual(0);
+  expect(overflow.culprits, `${what}: cut off at the screen's right edge`).toEqual([]);
   const small = await page.evaluate(() =>
     [...document.querySelectorAll<HTMLElement>('.demo input, .demo button, .demo select, .demo a.action')]
       .filter((el) => el.offsetParent !== null && !(el instanceof HTMLInputElement && (el.type === 'radio' || el.type === 'checkbox')))

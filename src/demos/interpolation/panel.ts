@@ -1,7 +1,7 @@
 // The interpolation panel: a plot of angular speed (degrees of turn per unit of t) against t for the
 // three methods, with a marker at the current t, and a table of the same numbers. Built with DOM
 // calls (createElementNS for the SVG), never from markup strings.
-import { h, uid } from '../../ui/dom.ts';
+import { h, keyboardScrollable, uid } from '../../ui/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import { num } from '../format.ts';
 import { METHOD_NAMES, METHODS, SPEED_SAMPLES, speedOf, type InterpolationOutputs, type InterpolationParams, type Method } from './index.ts';
@@ -100,7 +100,7 @@ export function createPanel(_tools: PanelTools<InterpolationParams>): DemoPanel<
     { class: 'ip-panel' },
     h('p', { class: 'ip-heading' }, 'Angular speed of the aircraft against t'),
     plot,
-    table,
+    keyboardScrollable(h('div', { class: 'ip-table-box' }, table), 'Speeds of the three methods: scroll sideways'),
     note,
   );
 
