@@ -15,15 +15,15 @@ async function axeBothSchemes(page: Page, what: string): Promise<void> {
 
 /**
  * A phone's checks on the page as it is: no sideways scroll, nothing cut off at the screen's right edge (the page
- * clips what reaches past it, so a scroll width alone would not show it: only a box that scrolls may hold something
- * wider than the screen), and every control at least 44 px tall.
+ * clips what reaches past it, so a scroll width alone would not show it: only a box on the screen that scrolls, or
+ * clips on purpose, may hold something wider), and every control at least 44 px tall.
  */
 async function expectPhoneLayout(page: Page, what: string): Promise<void> {
   const overflow = await page.evaluate(() => {
     const width = document.documentElement.clientWidth;
     // Sections off screen skip their layout (content-visibility): lay them all out for the measure.
     for (const s of document.querySelectorAll<HTMLElement>('main > section')) s.style.contentVisibility = 'visible';
-    const inScrollBox = (el: Element): boolean => {
+    const inBoxOnScreen = (el: Element): boolean => {
       for (let box = el.parentElement; box && box !== document.body; box = box.parentElement) {
         if (getComputedStyle(box).overflowX !== 'visible') return box.getBoundingClientRect().right <= width + 0.5;
       }
@@ -32,7 +32,7 @@ async function expectPhoneLayout(page: Page, what: string): Promise<void> {
     const culprits = [...document.querySelectorAll<HTMLElement>('body *')]
       .filter((el) => {
         const r = el.getBoundingClientRect();
-        return r.width > 0 && r.right > width + 0.5 && !el.closest('.stage-layer') && !inScrollBox(el);
+        return r.width > 0 && r.right > width + 0.5 && !el.closest('.stage-layer') && !inBoxOnScreen(el);
       })
       .filter((el) => !(el.parentElement!.getBoundingClientRect().right > width + 0.5) || el.parentElement === document.body)
       .slice(0, 5)

@@ -1,10 +1,10 @@
 // The whole article on the production build, served with the strict Content-Security-Policy to a
 // reader who prefers reduced motion, scrolled through once, and everything measured on the way: the
-// weight budgets (printed every run), every demo inside its section, one WebGL2 context for every demo, a drawn pixel of the
-// expected colour, nothing drawn while idle or on its own, nothing drawn out of sight, axe in both
-// colour schemes, zero policy violations and zero requests to other hosts. Budgets: JavaScript
-// before the text and first equation ≤ 40 KB gzipped; all JavaScript of the article ≤ 250 KB; the
-// whole article as first loaded ≤ 500 KB (gzipped).
+// weight budgets (printed every run), every demo inside its section, one WebGL2 context for every
+// demo, a drawn pixel of the expected colour, nothing drawn while idle or on its own, nothing drawn
+// out of sight, axe in both colour schemes, zero policy violations and zero requests to other
+// hosts. Budgets: JavaScript before the text and first equation ≤ 40 KB gzipped; all JavaScript of
+// the article ≤ 250 KB; the whole article as first loaded ≤ 500 KB (gzipped).
 import { readFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
