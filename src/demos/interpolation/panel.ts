@@ -144,7 +144,7 @@ export function createPanel(_tools: PanelTools<InterpolationParams>): DemoPanel<
         nowCell!.textContent = `${num(speedOf(o, m)[idx]!, 1)}°`;
         minCell!.textContent = `${num(s.min, 1)}°`;
         maxCell!.textContent = `${num(s.max, 1)}°`;
-        spreadCell!.textContent = `${num(s.spread * 100, 2)} %`;
+        spreadCell!.textContent = `${num(s.spread * 100, 2)}\u00a0%`;
       }
       const sl = stats.get('slerp')!;
       const nl = stats.get('nlerp')!;
