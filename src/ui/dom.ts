@@ -93,7 +93,7 @@ export function keyboardScrollable<T extends HTMLElement>(el: T, label = 'Wide f
       if (box.scrollWidth > box.clientWidth + 1) {
         box.tabIndex = 0;
         if (!box.hasAttribute('role')) box.setAttribute('role', 'group');
-        if (!box.hasAttribute('aria-label')) box.setAttribute('aria-label', scrollBoxes.get(box) ?? 'Scroll sideways');
+        if (!box.hasAttribute('aria-label')) box.setAttribute('aria-label', scrollBoxes.get(box)!);
       } else {
         box.removeAttribute('tabindex');
       }

@@ -10,7 +10,7 @@ import { join, resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { axe, contexts, countOnScreen, expect, expectInsideSections, hexToRgb, projectInTest, scrollThrough, strictPolicy, test, waitForPane, waitForQuiet } from './fixtures.ts';
+import { axe, contexts, countOnScreen, expect, expectInsideSections, hexToRgb, panesOnScreen, projectInTest, scrollThrough, strictPolicy, test, waitForPane, waitForQuiet } from './fixtures.ts';
 
 const DIST = resolve(process.env.E2E_DIST ?? 'dist');
 const KB = 1000;
@@ -100,14 +100,7 @@ test('the article scrolled through: weight within budget, one WebGL2 context, dr
   });
   await page.waitForTimeout(300);
   const d = await page.evaluate(() => window.__quaternionExplainer!.stats());
-  const onScreen = await page.evaluate(() =>
-    [...document.querySelectorAll<HTMLElement>('[data-pane]')]
-      .filter((el) => {
-        const r = el.getBoundingClientRect();
-        return r.bottom > 0 && r.top < innerHeight && r.width > 0;
-      })
-      .map((el) => el.closest('figure')!.getAttribute('data-demo') + '/' + el.dataset.pane),
-  );
+  const onScreen = await panesOnScreen(page);
   for (const key of panes) {
     const drew = (d.drawsByPane[key] ?? 0) - (c.drawsByPane[key] ?? 0);
     if (!onScreen.includes(key)) expect(drew, `${key} is out of sight but was drawn`).toBe(0);

@@ -5,7 +5,7 @@ import fc from 'fast-check';
 import { CHROMIUM_FLAGS, findChromium } from '../../scripts/browser.mjs';
 import { isValid, type Schema } from '../../src/params/schema.ts';
 import { decodePng } from './png.ts';
-import { DEMO_IDS, expect, mountAll, settle, test, waitForQuiet } from './fixtures.ts';
+import { DEMO_IDS, expect, mountAll, panesOnScreen, settle, test, waitForQuiet } from './fixtures.ts';
 
 const PREFIX = 'quaternion-explainer:';
 
@@ -267,15 +267,11 @@ test('ten unmounts and remounts of every demo: three.js counts and DOM counts re
   };
   // Counted once the remounted views have drawn (and so uploaded their resources) again.
   const memory = async (): Promise<{ geometries: number; textures: number }> => {
-    await page.waitForFunction(() => {
+    const onScreen = await panesOnScreen(page);
+    await page.waitForFunction((keys) => {
       const { drawsByPane } = window.__quaternionExplainer!.stats();
-      return [...document.querySelectorAll<HTMLElement>('[data-pane]')]
-        .filter((el) => {
-          const r = el.getBoundingClientRect();
-          return r.bottom > 0 && r.top < innerHeight && r.width > 0;
-        })
-        .every((el) => (drawsByPane[`${el.closest('figure')!.getAttribute('data-demo')}/${el.dataset.pane}`] ?? 0) > 0);
-    });
+      return keys.every((key) => (drawsByPane[key] ?? 0) > 0);
+    }, onScreen);
     await waitForQuiet(page);
     return page.evaluate(() => window.__quaternionExplainer!.stats().memory);
   };

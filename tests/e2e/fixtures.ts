@@ -50,6 +50,18 @@ export async function waitForPane(page: Page, key: string): Promise<void> {
   await settle(page);
 }
 
+/** The views ("<demo>/<pane>") whose boxes are on screen now, found from the page's layout, not from the stage. */
+export async function panesOnScreen(page: Page): Promise<string[]> {
+  return page.evaluate(() =>
+    [...document.querySelectorAll<HTMLElement>('[data-pane]')]
+      .filter((el) => {
+        const r = el.getBoundingClientRect();
+        return r.bottom > 0 && r.top < innerHeight && r.width > 0;
+      })
+      .map((el) => `${el.closest('figure')!.getAttribute('data-demo')}/${el.dataset.pane}`),
+  );
+}
+
 /** Waits for two animation frames, so that a requested render has happened. */
 export async function settle(page: Page): Promise<void> {
   await page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));

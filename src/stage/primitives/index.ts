@@ -104,8 +104,10 @@ function keepInView(sprite: Sprite, camera: Camera): void {
   const halfY = ((p[5] as number) * height) / 2 / w;
   const ndcX = ((p[0] as number) * midX + (p[8] as number) * c.z + (p[12] as number)) / w;
   const ndcY = ((p[5] as number) * midY + (p[9] as number) * c.z + (p[13] as number)) / w;
-  // What the label names is on screen, or within a label's size of it (an arrow's tip at the very edge).
-  const named = anchorInView(sprite, camera, 2 * halfX, 2 * halfY);
+  // Wholly out of sight, it comes in only if what it names is on screen, or within a label's size of it (an
+  // arrow's tip at the very edge); asked only then.
+  const gone = Math.abs(ndcX) - halfX >= 1 || Math.abs(ndcY) - halfY >= 1;
+  const named = gone && anchorInView(sprite, camera, 2 * halfX, 2 * halfY);
   const dx = inward(ndcX, halfX, named);
   const dy = inward(ndcY, halfY, named);
   if (dx === 0 && dy === 0) return;
