@@ -9,6 +9,23 @@ export function num(n: number, digits = 3): string {
   return String(r).replace('-', '−');
 }
 
+/**
+ * The same, but never a whole number that n is not: when `digits` decimals would round n to an
+ * integer (0.99996 to "1", 359.96 to "360", 0.0004 to "0"), more decimals are shown, up to `max`
+ * (and up to six for numbers near 0, which String() would write with an exponent).
+ * For numbers whose rounding would change what a sentence says (a verdict at 1, 0 or 360°).
+ */
+export function numKeep(n: number, digits = 3, max = 12): string {
+  let s = num(n, digits);
+  for (let d = digits + 1; d <= max && !s.includes('.') && Number(s.replace('−', '-')) !== n; d++) {
+    const more = num(n, d);
+    // Below 1e-6 String() writes "1e-7": stop at the last plain decimal.
+    if (more.includes('e')) break;
+    s = more;
+  }
+  return s;
+}
+
 /** The same in TeX. */
 export function texNum(n: number, digits = 3): string {
   return num(n, digits).replace('−', '-');
@@ -66,4 +83,9 @@ export function texMatrix(m: readonly number[], rows: number, cols: number, digi
 /** An angle in degrees for reading: "90°". */
 export function deg(n: number, digits = 1): string {
   return `${num(n, digits)}°`;
+}
+
+/** An angle in degrees with numKeep: "359.96°", never "360°" for an angle that is not 360°. */
+export function degKeep(n: number, digits = 1): string {
+  return `${numKeep(n, digits)}°`;
 }
