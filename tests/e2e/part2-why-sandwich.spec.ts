@@ -1,13 +1,42 @@
 // why-sandwich on the built site: the product picked with the real select, its real part highlighted
-// or not, the drawn vector part where three.js puts the turned v, the stretch of a non-unit Q set
+// or not, the drawn vector part where three.js puts the turned v, the arc of the turn in the sense the
+// reader set (270° counter-clockwise, not 90° clockwise), the turn and the stretch of a non-unit Q set
 // through the URL, and §3's derivation numbers against a Hamilton product done in the test.
 import type { Locator, Page } from '@playwright/test';
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, shotOf, test, waitForPane } from './fixtures.ts';
+import { pixel } from './png.ts';
 
 const KEY = 'why-sandwich/main';
 const ORANGE = hexToRgb(LIGHT.output);
+const PURPLE = hexToRgb(LIGHT.input);
+const WHITE = hexToRgb(LIGHT.background);
+
+/**
+ * Whether a pixel belongs to an orange 1-pixel line (the arc, the dashed stretch): antialiased, so any mix of the
+ * white background and orange with at least 35% orange (and nothing else).
+ */
+function orangeLine(p: readonly number[]): boolean {
+  const d = ORANGE.map((c, i) => c - WHITE[i]!);
+  const q = p.map((c, i) => c - WHITE[i]!);
+  const a = (q[0]! * d[0]! + q[1]! * d[1]! + q[2]! * d[2]!) / (d[0]! ** 2 + d[1]! ** 2 + d[2]! ** 2);
+  return a >= 0.35 && Math.hypot(q[0]! - a * d[0]!, q[1]! - a * d[1]!, q[2]! - a * d[2]!) <= 30;
+}
+
+/** How many pixels of the (2r+1)² square around the projection of `world` belong to an orange line. */
+async function linePixelsAt(page: Page, world: Vector3, r = 3): Promise<number> {
+  const at = await projectInTest(page, KEY, world);
+  const { img } = await shotOf(page, { x: at.x - r, y: at.y - r, width: 2 * r + 1, height: 2 * r + 1 });
+  let n = 0;
+  for (let y = 0; y < img.height; y++) for (let x = 0; x < img.width; x++) if (orangeLine(pixel(img, x, y))) n++;
+  return n;
+}
+
+/** v turned by `deg` degrees about `axis`, with three.js. */
+function turned(v: Vector3, axis: Vector3, deg: number): Vector3 {
+  return v.clone().applyQuaternion(new Quaternion().setFromAxisAngle(axis.clone().normalize(), (deg * Math.PI) / 180));
+}
 
 /** A point inside an arrow's head: a little back from the tip towards the origin. */
 function headPoint(tip: Vector3, back = 0.09): Vector3 {
@@ -95,5 +124,49 @@ test.describe('why-sandwich', () => {
     await page.getByRole('radio', { name: 'R = Q*' }).check();
     await expect(page.locator('.ws-real')).not.toHaveClass(/ws-real--nonzero/);
     await expect(page.locator('.ws-verdict')).toContainText('It stays a vector for every v');
+  });
+
+  // The arc starts at v's tip and turns about k by θ: counter-clockwise seen from +k for θ > 0. At 270° it must pass
+  // through v turned by 135° (on the 270° arc, not on the 90° clockwise one, which ends at the same w), and not
+  // through v turned by −45° (on the 90° clockwise arc only); the other way round for −90°.
+  for (const c of [
+    { angle: 90, on: 45, off: -135, words: 'turns every v by 90° about k.' },
+    { angle: 270, on: 135, off: -45, words: 'turns every v by 270° about k (the same as 90° about −k).' },
+    { angle: -90, on: -45, off: 135, words: 'turns every v by −90° about k (the same as 90° about −k).' },
+  ]) {
+    test(`the arc of Q v Q* turns the way the reader set: θ = ${c.angle}°`, async ({ page }) => {
+      await page.goto(`embed.html?demo=why-sandwich&product=qvq*&axis=0,0,1&angle=${c.angle}&v=1,0,1`);
+      await waitForPane(page, KEY);
+      const v = new Vector3(1, 0, 1);
+      const k = new Vector3(0, 0, 1);
+      const w = turned(v, k, c.angle);
+      expect(await orangeAt(page, w), "w's head").toBeGreaterThanOrEqual(5);
+      expect(await linePixelsAt(page, turned(v, k, c.on)), `the arc at v turned by ${c.on}°`).toBeGreaterThanOrEqual(2);
+      expect(await linePixelsAt(page, turned(v, k, c.off)), `no arc at v turned by ${c.off}°`).toBe(0);
+      await expect(page.locator('.demo-summary')).toContainText(c.words);
+    });
+  }
+
+  test('a non-unit Q: the arc of the turn from v, a dot at v turned, and the stretch (or shrink) to w along its line', async ({ page }) => {
+    // Q = 1 + i turns by 90° about i and multiplies by N(Q)² = 2: j turns to k, then stretches to 2k.
+    await page.goto('embed.html?demo=why-sandwich&input=components&q=1,1,0,0&v=0,1,0&product=qvq*');
+    await waitForPane(page, KEY);
+    const i = new Vector3(1, 0, 0);
+    const j = new Vector3(0, 1, 0);
+    expect(await linePixelsAt(page, turned(j, i, 45)), 'the arc half-way, at j turned by 45° about i').toBeGreaterThanOrEqual(2);
+    expect(await countOnScreen(page, await projectInTest(page, KEY, turned(j, i, 90)), PURPLE, 2, 45), 'the dot at k, j turned').toBeGreaterThanOrEqual(5);
+    // Q = 0.5 + 0.5i: the same turn, and a shrink by N(Q)² = 0.5. With v = j + 0.5k (off the axes, whose lines would
+    // hide it) v turns to t = −0.5j + k, and the dashed line runs from t down to w = 0.5 t.
+    await page.goto('embed.html?demo=why-sandwich&input=components&q=0.5,0.5,0,0&v=0,1,0.5&product=qvq*');
+    await waitForPane(page, KEY);
+    await expect(page.locator('.demo-summary')).toContainText('turns every v by 90° about i and multiplies it by 0.5.');
+    const v = new Vector3(0, 1, 0.5);
+    const t = turned(v, i, 90);
+    expect(await linePixelsAt(page, turned(v, i, 45)), 'the arc half-way').toBeGreaterThanOrEqual(2);
+    expect(await countOnScreen(page, await projectInTest(page, KEY, t), PURPLE, 2, 45), 'the dot at v turned').toBeGreaterThanOrEqual(5);
+    let dashes = 0;
+    for (const f of [0.7, 0.76, 0.82, 0.88]) dashes += await linePixelsAt(page, t.clone().multiplyScalar(f), 1);
+    expect(dashes, 'the dashed shrink from v turned to w').toBeGreaterThanOrEqual(3);
+    expect(await orangeAt(page, t.clone().multiplyScalar(0.5)), "w's head at half of v turned").toBeGreaterThanOrEqual(5);
   });
 });

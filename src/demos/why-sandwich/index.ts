@@ -1,9 +1,12 @@
 // Demo why-sandwich (paper §3): which products of a quaternion Q (and a second quaternion R) with
 // a vector v give a vector again? Every product is computed literally, factor by factor, with the
-// Hamilton product; its real part says whether the result is a vector (a pure quaternion). Only
-// Q v Q*, Q* v Q (and Q v Q⁻¹, the same up to the factor N(Q)²) stay pure for every v. The panel
-// runs the derivation of §3 with the reader's numbers; a non-unit Q shows the stretch by N(Q)².
+// Hamilton product; its real part says whether the result is a vector (a pure quaternion). For a
+// general Q only Q v Q*, Q* v Q (and Q v Q⁻¹, which is Q v Q* divided by N(Q)²) stay pure for every v
+// and turn it. The verdicts are taken on the factors scaled to length 1; the turn is said (and drawn)
+// as the reader set it. The panel runs the derivation of §3 with the reader's numbers; a non-unit Q
+// shows the stretch by N(Q)².
 import {
+  add3,
   conjugate,
   cross,
   degToRad,
@@ -18,13 +21,17 @@ import {
   maxAbsDiff,
   multiply,
   multiplyMat3,
+  multiplyMat3Vec3,
+  norm,
+  normalize,
+  normalize3,
   normSquared,
   pure,
   radToDeg,
   sandwichQuat,
   scale3,
-  add3,
   toAxisAngle,
+  toMatrix3,
   transpose3,
   type Mat3,
   type Quat,
@@ -36,7 +43,7 @@ import { deg, num, quatWords, texNum, texQuat, texVec, vecWords } from '../forma
 import { createPanel } from './panel.ts';
 import './style.css';
 
-import { PRODUCTS, PRODUCT_IDS, type Factor } from './products.ts';
+import { powerTex, PRODUCTS, PRODUCT_IDS, realWords, scaleWords, STRETCH_TOL, type Factor, type ProductId } from './products.ts';
 
 const params = [
   param.choice({
@@ -106,81 +113,177 @@ const E: readonly Vec3[] = [
   [0, 0, 1],
 ];
 
-/** The product of the factors, left to right; null when it needs Q⁻¹ and Q = 0. */
-function evaluate(factors: readonly Factor[], q: Quat, r: Quat, v: Vec3, invertible: boolean): Quat | null {
+/**
+ * Verdicts are taken on the factors scaled to length 1 (Q/|Q|, R/|R|, v/|v|): the product is then at most 1 in size
+ * and rounding leaves at most about 1e-15 in it, so a real part of 1e-12 or less counts as 0. This keeps the
+ * 6e-17 that cos 90° leaves in Q of a half-turn from counting, and a real part of 1e-12 of the factors' size or
+ * more (tiny components included: scaling first keeps 1e-200 from underflowing to a false 0) from being missed.
+ */
+const ZERO_TOL = 1e-12;
+/** The turn the reader set (or Q's own) is the product's when its matrix is within this of the product's rotation. */
+const MATCH_TOL = 1e-9;
+/** A turn by less than this (in degrees) is no turn. */
+const TURN_TOL = 1e-6;
+
+/** The product of the factors, left to right, with `inv` for Q⁻¹. */
+function evaluate(factors: readonly Factor[], q: Quat, r: Quat, v: Vec3, inv: Quat): Quat {
   let acc: Quat = IDENTITY;
   for (const f of factors) {
-    if (f === 'Q⁻¹' && !invertible) return null;
-    const x = f === 'v' ? pure(v) : f === 'Q' ? q : f === 'Q*' ? conjugate(q) : f === 'R' ? r : inverse(q);
+    const x = f === 'v' ? pure(v) : f === 'Q' ? q : f === 'Q*' ? conjugate(q) : f === 'R' ? r : inv;
     acc = multiply(acc, x);
   }
   return acc;
-}
-
-/** The size the product's numbers have: the product of the factors' lengths (for a relative zero test). */
-function magnitude(factors: readonly Factor[], q: Quat, r: Quat, v: Vec3): number {
-  let m = 1;
-  const nq = Math.sqrt(normSquared(q));
-  for (const f of factors) m *= f === 'v' ? length3(v) : f === 'R' ? Math.sqrt(normSquared(r)) : f === 'Q⁻¹' ? 1 / nq : nq;
-  return m;
-}
-
-const ZERO_TOL = 1e-9;
-
-function isZeroRelative(x: number, size: number): boolean {
-  return Math.abs(x) <= ZERO_TOL * Math.max(1, size);
 }
 
 export type EffectKind = 'none' | 'identity' | 'scale' | 'rotation' | 'rotation-scale' | 'collapse' | 'other';
 
 interface Effect {
   kind: EffectKind;
+  /** The product is scale · N v with N the turn (for 'scale', N = 1); 0 when it underflows, see scaleLog10. */
   scale: number;
+  /** log10 |scale|, for a scale too small for a double. */
+  scaleLog10: number;
+  /** The turn N: its angle in degrees (the reader's θ or −θ when that is the product's turn, so it may exceed 180°). */
   angle: number;
+  /** Its unit axis. */
   axis: Vec3;
+  /** N v: v turned but not stretched (the end of the arc in the view). */
+  turned: Vec3;
 }
 
-/** What a product that is pure for every v does to v: M = s·N with N a rotation (or something else). */
-function classify(m: Mat3): Effect {
-  const none: Effect = { kind: 'other', scale: 0, angle: 0, axis: [1, 0, 0] };
+const NO_EFFECT: Effect = { kind: 'none', scale: 0, scaleLog10: -Infinity, angle: 0, axis: [1, 0, 0], turned: [0, 0, 0] };
+
+/** A turn by `angle` degrees about the unit `axis`. */
+interface Turn {
+  axis: Vec3;
+  angle: number;
+}
+
+/**
+ * What a product that is pure for every v does to v, from its matrix m for unit factors (an orthogonal matrix) and
+ * the size the factors' lengths give it (and its log10, for a size below a double's range): s N with N a rotation.
+ * The turn is said as `wanted` (the reader's turn, or Q's own, with the product's sense) when that is N; otherwise
+ * by N's own axis and angle (at most 180°).
+ */
+function classify(m: Mat3, size: number, sizeLog10: number, wanted: Turn | null, v: Vec3): Effect {
+  const other: Effect = { ...NO_EFFECT, kind: 'other' };
   const det = determinant3(m);
-  const size = Math.max(...m.map(Math.abs));
-  if (size < 1e-12) return { ...none, kind: 'collapse' };
-  if (Math.abs(det) < 1e-12 * size ** 3) return none;
+  if (!(Math.abs(det) > 1e-6)) return other;
   const s = Math.cbrt(det);
   const n = m.map((x) => x / s) as unknown as Mat3;
-  if (maxAbsDiff(multiplyMat3(n, transpose3(n)), identity3()) > 1e-7) return none;
-  const aa = toAxisAngle(fromMatrix3(n));
-  const angle = radToDeg(aa.angle);
-  const turns = angle > 1e-6;
-  const stretches = Math.abs(s - 1) > 1e-9;
+  if (maxAbsDiff(multiplyMat3(n, transpose3(n)), identity3()) > 1e-7) return other;
+  let turn: Turn;
+  if (wanted && maxAbsDiff(toMatrix3(fromAxisAngle(wanted.axis, degToRad(wanted.angle))), n) <= MATCH_TOL) turn = wanted;
+  else {
+    const aa = toAxisAngle(fromMatrix3(n));
+    turn = { axis: aa.axis, angle: radToDeg(aa.angle) };
+  }
+  const scaleLog10 = sizeLog10 + Math.log10(Math.abs(s));
+  const scale = s * size;
+  const turns = Math.abs(turn.angle) > TURN_TOL;
+  const stretches = Math.abs(scale - 1) > STRETCH_TOL;
   const kind: EffectKind = turns ? (stretches ? 'rotation-scale' : 'rotation') : stretches ? 'scale' : 'identity';
-  return { kind, scale: s, angle, axis: aa.axis };
+  return { kind, scale, scaleLog10, angle: turn.angle, axis: turn.axis, turned: multiplyMat3Vec3(n, v) };
+}
+
+/** One product with these numbers: its value and the verdicts on it. */
+interface Analysis {
+  /** The product, computed literally factor by factor; null when it needs Q⁻¹ and Q = 0. */
+  result: Quat | null;
+  /** log10 of |its real part| (−Infinity when it is 0) and its sign, for a real part too small for a double. */
+  realLog10: number;
+  realSign: number;
+  /** log10 of |Q|^a |R|^b, the size the factors' lengths give the product: |w| / |v| when it is a vector. */
+  sizeLog10: number;
+  /** Its real part is 0: it is a vector. */
+  pure: boolean;
+  /** It is a vector for every v. */
+  alwaysPure: boolean;
+  effect: Effect;
+}
+
+/** log10 of a tuple's length, exact also where the length itself would be a subnormal double (below 2e-308). */
+function log10Length(x: readonly number[]): number {
+  const m = Math.max(...x.map(Math.abs));
+  return m === 0 ? -Infinity : Math.log10(m) + Math.log10(Math.hypot(...x.map((c) => c / m)));
+}
+
+function analyse(factors: readonly Factor[], sense: number, q: Quat, r: Quat, v: Vec3, own: Turn | null): Analysis {
+  const nq = norm(q);
+  const nr = norm(r);
+  const usesR = factors.includes('R');
+  const needsInverse = factors.includes('Q⁻¹');
+  if (needsInverse && nq === 0) {
+    return { result: null, realLog10: NaN, realSign: 0, sizeLog10: NaN, pure: false, alwaysPure: false, effect: NO_EFFECT };
+  }
+  // The degrees of the product in |Q| and |R|: Q and Q* count 1, Q⁻¹ counts −1.
+  const a = factors.filter((f) => f === 'Q' || f === 'Q*').length - (needsInverse ? 1 : 0);
+  const b = factors.filter((f) => f === 'R').length;
+  const vLen = length3(v);
+  let literal: Quat | null = null;
+  try {
+    const x = evaluate(factors, q, r, v, needsInverse ? inverse(q) : IDENTITY);
+    if (x.every(Number.isFinite)) literal = x;
+  } catch {
+    // Q⁻¹ of a Q below about 1e-308 is beyond a double; the product is then taken from the unit factors below.
+  }
+  if (nq === 0 || (usesR && nr === 0)) {
+    // A factor is 0, so the product is 0 for every v.
+    const effect: Effect = { ...NO_EFFECT, kind: 'collapse' };
+    return { result: literal ?? [0, 0, 0, 0], realLog10: -Infinity, realSign: 0, sizeLog10: -Infinity, pure: true, alwaysPure: true, effect };
+  }
+  const qHat = normalize(q);
+  const rHat = usesR ? normalize(r) : r;
+  const unitProduct = (x: Vec3): Quat => evaluate(factors, qHat, rHat, x, conjugate(qHat));
+  const size = nq ** a * nr ** b;
+  const sizeLog10 = a * log10Length(q) + (b > 0 ? b * log10Length(r) : 0);
+  const hat = vLen > 0 ? unitProduct(normalize3(v)) : ([0, 0, 0, 0] as Quat);
+  const result = literal ?? (hat.map((x) => x * size * vLen) as unknown as Quat);
+  const realPure = Math.abs(hat[0]) <= ZERO_TOL;
+  // The real part is linear in v, so it is 0 for every v when it is 0 for i, j and k.
+  const images = E.map(unitProduct);
+  const alwaysPure = images.every((im) => Math.abs(im[0]) <= ZERO_TOL);
+  let effect = NO_EFFECT;
+  if (alwaysPure) {
+    const m = [0, 1, 2].flatMap((row) => images.map((c) => c[row + 1]!)) as unknown as Mat3;
+    const wanted = own && sense !== 0 ? { axis: own.axis, angle: sense * own.angle } : null;
+    effect = classify(m, size, sizeLog10, wanted, v);
+  }
+  return {
+    result,
+    realLog10: realPure ? -Infinity : Math.log10(Math.abs(hat[0])) + sizeLog10 + log10Length(v),
+    realSign: realPure ? 0 : Math.sign(hat[0]),
+    sizeLog10,
+    pure: realPure,
+    alwaysPure,
+    effect,
+  };
+}
+
+/** The turn Q was given by: the reader's axis and θ, or, for four components, 2·atan2(|q⃗|, q0) about q⃗/|q⃗| (up to 360°). */
+function ownTurn(p: WhySandwichParams, q: Quat): Turn | null {
+  if (p.input === 'axis-angle') return { axis: normalize3(p.axis), angle: p.angle };
+  if (norm(q) === 0) return null;
+  const [q0, q1, q2, q3] = normalize(q);
+  const s = length3([q1, q2, q3]);
+  if (s === 0) return null;
+  return { axis: normalize3([q1, q2, q3]), angle: radToDeg(2 * Math.atan2(s, q0)) };
 }
 
 export function compute(p: WhySandwichParams) {
   const q: Quat = p.input === 'components' ? p.q : fromAxisAngle(p.axis, degToRad(p.angle));
   const n2 = normSquared(q);
-  const invertible = n2 > 1e-12;
   const r: Quat = p.r === 'conjugate' ? conjugate(q) : p.rq;
   const spec = PRODUCTS[p.product];
   const usesR = (spec.factors as readonly Factor[]).includes('R');
-  const result = evaluate(spec.factors, q, r, p.v, invertible);
-  const size = magnitude(spec.factors, q, r, p.v);
-  const real = result ? result[0] : null;
-  const vector: Vec3 | null = result ? [result[1], result[2], result[3]] : null;
-  const isPure = real !== null && isZeroRelative(real, size);
-
-  // Pure for every v? The real part is linear in v, so it is enough to try i, j and k.
-  const images = E.map((e) => evaluate(spec.factors, q, r, e, invertible));
-  const unitSize = magnitude(spec.factors, q, r, [1, 0, 0]);
-  const alwaysPure = images.every((im) => im !== null && isZeroRelative(im[0], unitSize));
-  let effect: Effect = { kind: 'none', scale: 0, angle: 0, axis: [1, 0, 0] };
-  if (alwaysPure) {
-    const cols = images as Quat[];
-    const m = [0, 1, 2].flatMap((row) => cols.map((c) => c[row + 1]!)) as unknown as Mat3;
-    effect = classify(m);
-  }
+  const own = ownTurn(p, q);
+  const run = (id: ProductId): Analysis => analyse(PRODUCTS[id].factors, PRODUCTS[id].turn, q, r, p.v, own);
+  const main = run(p.product);
+  const operator = run('qvq*');
+  const qv = run('qv');
+  const qvq = run('qvq');
+  const qvr = run('qvr');
+  const result = main.result;
 
   // §3's derivation with these numbers: Q v = x0 + x⃗, then the real part of (x0 + x⃗)(r0 + r⃗).
   const qv3: Vec3 = [q[1], q[2], q[3]];
@@ -194,21 +297,32 @@ export function compute(p: WhySandwichParams) {
   const conjTerms = [-q[0] * qDotV, q[0] * dot3(p.v, qv3), dot3(qCrossV, qv3)];
   // The operator itself, for the last step: src/math's literal sandwich (it scales by N(Q)² when Q is not unit).
   const sandwichQ = sandwichQuat(q, p.v);
+  // Why Q v Q is a vector for every v when it is (its real part is −2 q0 (q⃗·v)): Q = 0, q0 = 0 (Q is pure) or
+  // q⃗ = 0 (Q is a real number); of q0 and q⃗ (relative to |Q|) the one that is 0 is the smaller.
+  const nq = norm(q);
+  const qHat = nq > 0 ? normalize(q) : q;
+  const qvqWhy = !qvq.alwaysPure ? '' : nq === 0 ? 'zero' : Math.abs(qHat[0]) < length3([qHat[1], qHat[2], qHat[3]]) ? 'pure-q' : 'real-q';
 
   return {
     q,
     r,
     n2,
+    n2Log10: 2 * log10Length(q),
     usesR,
     result,
-    real,
-    vector,
-    pure: isPure,
-    alwaysPure,
-    effect: effect.kind,
-    effectScale: effect.scale,
-    effectAngle: effect.angle,
-    effectAxis: effect.axis,
+    real: result ? result[0] : null,
+    realLog10: main.realLog10,
+    realSign: main.realSign,
+    sizeLog10: main.sizeLog10,
+    vector: result ? ([result[1], result[2], result[3]] as Vec3) : null,
+    pure: main.pure,
+    alwaysPure: main.alwaysPure,
+    effect: main.effect.kind,
+    effectScale: main.effect.scale,
+    effectScaleLog10: main.effect.scaleLog10,
+    effectAngle: main.effect.angle,
+    effectAxis: main.effect.axis,
+    effectTurned: main.effect.turned,
     qDotV,
     qCrossV,
     x0,
@@ -217,23 +331,65 @@ export function compute(p: WhySandwichParams) {
     realOfQvR: realTerms[0]! + realTerms[1]! + realTerms[2]!,
     conjTerms,
     sandwich: sandwichQ,
+    qZero: nq === 0,
+    rZero: norm(r) === 0,
+    vZero: length3(p.v) === 0,
+    // The verdicts on the products the panel's notes speak of, with these numbers.
+    qvPure: qv.pure,
+    qvAlwaysPure: qv.alwaysPure,
+    qvRealLog10: qv.realLog10,
+    qvRealSign: qv.realSign,
+    qvqWhy,
+    qvqPure: qvq.pure,
+    qvqAlwaysPure: qvq.alwaysPure,
+    qvqReal: qvq.result ? qvq.result[0] : 0,
+    qvqRealLog10: qvq.realLog10,
+    qvqRealSign: qvq.realSign,
+    qvrPure: qvr.pure,
+    qvrAlwaysPure: qvr.alwaysPure,
+    operatorEffect: operator.effect.kind,
+    operatorScale: operator.effect.scale,
+    operatorScaleLog10: operator.effect.scaleLog10,
   };
 }
 export type WhySandwichOutputs = ReturnType<typeof compute>;
 
+/** An angle in degrees for reading, with more decimals when one would show 0°, 180° or 360° for an angle that is not. */
+function angleWords(x: number): string {
+  for (let digits = 1; digits < 6; digits++) {
+    const shown = Math.abs(Number(x.toFixed(digits)));
+    if (![0, 180, 360].includes(shown) || Math.abs(Math.abs(x) - shown) <= 1e-9) return deg(x, digits);
+  }
+  return deg(x, 6);
+}
+
+/** "270° about k (the same as 90° about −k)": a turn, and the same turn by at most 180° when that reads differently. */
+function turnWords(angle: number, axis: Vec3): string {
+  const about = vecWords(axis);
+  const said = `${angleWords(angle)} about ${about}`;
+  // The same rotation by r in (−180°, 180°] about the same axis, then by |r| about ±axis.
+  let r = ((((angle + 180) % 360) + 360) % 360) - 180;
+  if (r === -180) r = 180;
+  if (Math.abs(r) <= TURN_TOL) return `${said} (a full turn, the same as no turn)`;
+  const same = `${angleWords(Math.abs(r))} about ${r < 0 ? vecWords(scale3(axis, -1)) : about}`;
+  return same === said ? said : `${said} (the same as ${same})`;
+}
+
 /** What an always-pure product does to every v, in words. */
 export function effectWords(o: WhySandwichOutputs): string {
-  const about = vecWords(o.effectAxis);
-  const by = num(o.effectScale);
+  const by = scaleWords(o.effectScale, o.effectScaleLog10);
   switch (o.effect) {
     case 'identity':
       return 'leaves every v as it is';
     case 'scale':
-      return o.effectScale > 0 ? `only stretches every v by ${by}, with no turn` : `only multiplies every v by ${by}, with no turn`;
+      if (o.effectScale > 1) return `only stretches every v by the factor ${by}, with no turn`;
+      // (A scale below a double's range is ±0 here, with its sign.)
+      if (1 / o.effectScale > 0) return `only shrinks every v by the factor ${by}, with no turn`;
+      return `only multiplies every v by ${by}, with no turn`;
     case 'rotation':
-      return `turns every v by ${deg(o.effectAngle)} about ${about}`;
+      return `turns every v by ${turnWords(o.effectAngle, o.effectAxis)}`;
     case 'rotation-scale':
-      return `turns every v by ${deg(o.effectAngle)} about ${about} and multiplies it by ${by}`;
+      return `turns every v by ${turnWords(o.effectAngle, o.effectAxis)} and multiplies it by ${by}`;
     case 'collapse':
       return 'sends every v to 0';
     default:
@@ -245,7 +401,7 @@ export default defineDemo({
   id: 'why-sandwich',
   title: 'Why one quaternion is not enough',
   summary:
-    'Products of a quaternion Q (and a second one R) with a vector v, computed factor by factor: the real part of the result says whether it is still a vector. Only Q v Q* and Q* v Q stay pure for every v.',
+    'Products of a quaternion Q (and a second one R) with a vector v, computed factor by factor: the real part of the result says whether it is still a vector. For a general Q, only Q v Q* and Q* v Q (and Q v Q⁻¹, which is Q v Q* divided by N(Q)²) both stay vectors for every v and turn them.',
   paperRef: '§3',
   params,
   presets: [
@@ -260,7 +416,7 @@ export default defineDemo({
   readouts(p, o) {
     const name = PRODUCTS[p.product].tex;
     const lines: { label: string; tex: string }[] = [
-      { label: 'Quaternion', tex: `Q = ${texQuat(o.q)},\\ N(Q)^2 = ${texNum(o.n2)}` },
+      { label: 'Quaternion', tex: `Q = ${texQuat(o.q)},\\ N(Q)^2 = ${powerTex(scaleWords(o.n2, o.n2Log10))}` },
     ];
     if (o.usesR) lines.push({ label: 'Second factor', tex: `R = ${texQuat(o.r)}${p.r === 'conjugate' ? ' = Q^{*}' : ''}` });
     lines.push({ label: 'Vector', tex: `v = 0 + ${texVec(p.v)}` });
@@ -271,13 +427,13 @@ export default defineDemo({
     lines.push({ label: 'Product', tex: `${name} = ${texQuat(o.result)}` });
     lines.push({
       label: 'Real part',
-      tex: o.pure ? `0 \\ \\text{(a vector)}` : `${texNum(o.real!)} \\ne 0 \\ \\text{(not a vector)}`,
+      tex: o.pure ? `0 \\ \\text{(a vector)}` : `${powerTex(realWords(o))} \\ne 0 \\ \\text{(not a vector)}`,
     });
     lines.push({ label: 'Vector part', tex: texVec(o.vector!) });
     if (o.pure && length3(p.v) > 1e-9) {
       lines.push({
         label: 'Lengths',
-        tex: `|v| = ${texNum(length3(p.v))},\\ |w| = ${texNum(length3(o.vector!))},\\ \\tfrac{|w|}{|v|} = ${texNum(length3(o.vector!) / length3(p.v))}`,
+        tex: `|v| = ${texNum(length3(p.v))},\\ |w| = ${texNum(length3(o.vector!))},\\ \\tfrac{|w|}{|v|} = ${powerTex(scaleWords(length3(o.vector!) / length3(p.v), o.sizeLog10))}`,
       });
     }
     return lines;
@@ -287,7 +443,10 @@ export default defineDemo({
     const with_ = `${name} with v = ${vecWords(p.v)}`;
     if (o.result === null) return `Q = 0 has no inverse, so ${name} is not defined.`;
     if (!o.pure) {
-      return `${with_} gives ${quatWords(o.result)}: its real part ${num(o.real!)} is not zero, so it is not a vector.`;
+      // When 3 decimals hide the real part, say that the value shown is rounded.
+      const shown = quatWords(o.result);
+      const value = num(o.real!) !== '0' ? shown : shown === '0' ? 'a quaternion that rounds to 0' : `${shown} (to 3 decimals)`;
+      return `${with_} gives ${value}: its real part ${realWords(o)} is not zero, so it is not a vector.`;
     }
     const head = `${with_} gives the vector ${vecWords(o.vector!)} (real part 0)`;
     if (!o.alwaysPure) return `${head}, but only for this v: for most others the real part is not zero.`;

@@ -4,11 +4,10 @@
 import { add3, cross, scale3, type Quat, type Vec3 } from '../../math/index.ts';
 import { h, keyboardScrollable } from '../../ui/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
-import { num, texNum } from '../format.ts';
 import { stepItem, texSlot, type StepContent } from '../rotate-vector/panel-kit.ts';
 import { texExact, texQuatTerms, texTupleExact, texVecTerms } from '../rotate-vector/exact.ts';
 import type { WhySandwichOutputs, WhySandwichParams } from './index.ts';
-import { PRODUCTS, type ProductId } from './products.ts';
+import { powerTex, PRODUCTS, realWords, scaleWords, type ProductId } from './products.ts';
 
 const STEP_COUNT = 7;
 
@@ -42,6 +41,70 @@ function sumTex(terms: readonly number[], total: number): string {
   return `${parts.join(' ')} = ${n(total)}`;
 }
 
+/** N(Q)² exactly when it is a common value (2, ½ …), but never 0 or 1 unless it is that. */
+function n2Tex(o: WhySandwichOutputs): string {
+  const shown = n(o.n2);
+  const precise = powerTex(scaleWords(o.n2, o.n2Log10));
+  return (shown === '0' || shown === '1') && precise !== shown ? precise : shown;
+}
+
+/** Step 2's note: why Q v is, or is not, a vector here. */
+function qvNote(o: WhySandwichOutputs): string {
+  if (o.qvAlwaysPure) {
+    return o.qZero ? 'Here Q = 0, so Q v = 0 for every v.' : 'Here q⃗ = 0 (Q is a real number), so Q v = q₀ v is a vector for every v.';
+  }
+  if (o.qvPure) {
+    return o.vZero
+      ? 'Here v = 0, so Q v = 0: a vector, but only because v is 0; for any v not perpendicular to q⃗ the real part is not 0.'
+      : 'Here q⃗·v = 0 (v is perpendicular to q⃗), so Q v happens to be pure; tilt v and its real part appears.';
+  }
+  return `The real part −q⃗·v = ${realWords({ real: o.x0, realLog10: o.qvRealLog10, realSign: o.qvRealSign })} is not 0, so Q v is not a vector.`;
+}
+
+/** Step 4's note: Q v Q, whose real part is −2q₀(q⃗·v), is a vector for every v only when q₀ = 0 or q⃗ = 0. */
+function qvqNote(o: WhySandwichOutputs): string {
+  const real = 'With R = Q the real part is −2q₀(q⃗·v)';
+  switch (o.qvqWhy) {
+    case 'zero':
+      return 'With R = Q: here Q = 0, so Q v Q = 0, and it is a vector for every v.';
+    case 'pure-q':
+      return `${real}, and here q₀ = 0 (Q is pure, and Q v Q* turns by 180°): then Q* = −Q, and Q v Q = −Q v Q* is a vector for every v.`;
+    case 'real-q':
+      return `${real}, and here q⃗ = 0 (Q is a real number): then Q v Q = q₀² v is a vector for every v.`;
+  }
+  if (o.qvqPure) return `${real}: 0 here only because q⃗·v = 0. For most v, Q v Q is not a vector: try it.`;
+  const value = realWords({ real: o.qvqReal, realLog10: o.qvqRealLog10, realSign: o.qvqRealSign });
+  return `${real} = ${value}: Q v Q is not a vector. It is one for every v only when q₀ = 0 or q⃗ = 0.`;
+}
+
+/** Step 5's note: the real part of Q v R with this R, here and for every v. */
+function qvrNote(o: WhySandwichOutputs, freeR: boolean): string {
+  if (!o.qvrPure) return 'Not 0: with this R, Q v R is not a vector. The paper asks which R makes it 0 for every v.';
+  if (!o.qvrAlwaysPure) return 'It is 0 for this v, but not for most others: with this R, Q v R is a vector only for some v.';
+  if (!freeR) return 'It is 0 for every v, as the next step shows.';
+  // Q v R is a vector for every v exactly when R Q is a real number, that is R = a number times Q*.
+  if (o.qZero || o.rZero) return 'It is 0 for every v: a factor is 0, so Q v R = 0.';
+  return 'It is 0 for every v: this R is a number times Q*, the choice the next step makes.';
+}
+
+/** Step 7's note: what Q v Q* does to v, from its verdict with these numbers. */
+function operatorNote(o: WhySandwichOutputs): string {
+  const by = `N(Q)² = ${scaleWords(o.operatorScale, o.operatorScaleLog10)}`;
+  const undo = 'Dividing by N(Q)², as Q v Q⁻¹ does, undoes it.';
+  switch (o.operatorEffect) {
+    case 'collapse':
+      return 'Q = 0, so w = 0 for every v; Q has no inverse, so Q v Q⁻¹ is not defined.';
+    case 'identity':
+      return 'Q is a unit quaternion, so w has the length of v; here Q = ±1, and w = v.';
+    case 'rotation':
+      return 'Q is a unit quaternion, so w has the length of v: it is v turned.';
+    case 'scale':
+      return `Q is not a unit quaternion: w is v ${o.operatorScale > 1 ? 'stretched' : 'shrunk'} by the factor ${by}, with no turn. ${undo}`;
+    default:
+      return `Q is not a unit quaternion: w is v turned and ${o.operatorScale > 1 ? 'stretched' : 'shrunk'} by the factor ${by}. ${undo}`;
+  }
+}
+
 export function steps(p: WhySandwichParams, o: WhySandwichOutputs): StepContent[] {
   const q = o.q;
   const qv3: Vec3 = [q[1], q[2], q[3]];
@@ -50,7 +113,6 @@ export function steps(p: WhySandwichParams, o: WhySandwichOutputs): StepContent[
   const qvQuat: Quat = [o.x0, o.xVec[0], o.xVec[1], o.xVec[2]];
   const vqVec = add3(scale3(v, q[0]), cross(v, qv3));
   const vqQuat: Quat = [o.x0, vqVec[0], vqVec[1], vqVec[2]];
-  const realZero = Math.abs(o.x0) < 1e-9;
   const freeR = p.r === 'free';
   return [
     {
@@ -66,9 +128,7 @@ export function steps(p: WhySandwichParams, o: WhySandwichOutputs): StepContent[
         `Q\\,v = (q_0 + \\vec q)(0 + \\vec v) = -\\,\\vec q\\cdot\\vec v + q_0\\vec v + \\vec q\\times\\vec v`,
         `= ${n(o.x0)} + ${n(q[0])}\\,${texVec(v)} + ${texVec(o.qCrossV)} = ${texQuatTerms(qvQuat)}`,
       ],
-      note: realZero
-        ? 'Here q⃗·v = 0 (v is perpendicular to q⃗), so Q v happens to be pure; tilt v and its real part appears.'
-        : `The real part −q⃗·v = ${num(o.x0)} is not 0, so Q v is not a vector.`,
+      note: qvNote(o),
     },
     {
       text: 'The other order, v Q: only the cross product changes sign, so the real part stays the same.',
@@ -82,7 +142,7 @@ export function steps(p: WhySandwichParams, o: WhySandwichOutputs): StepContent[
         `x_0 = -\\,\\vec q\\cdot\\vec v = ${n(o.x0)},\\qquad \\vec x = q_0\\vec v + \\vec q\\times\\vec v = ${texVec(o.xVec)}`,
         `Q\\,v\\,R = (x_0 + \\vec x)(r_0 + \\vec r),\\qquad R = ${texQuatTerms(r)}${freeR ? '' : ' = Q^{*}'}`,
       ],
-      note: 'With R = Q the result, Q v Q, is not a vector either: try it.',
+      note: qvqNote(o),
     },
     {
       text: `The real part of Q v R, by eq. 6 again${freeR ? ', with your R' : ', here with R = Q*'}:`,
@@ -90,10 +150,7 @@ export function steps(p: WhySandwichParams, o: WhySandwichOutputs): StepContent[
         `x_0 r_0 - \\vec x\\cdot\\vec r = -r_0(\\vec q\\cdot\\vec v) - q_0(\\vec v\\cdot\\vec r) - (\\vec q\\times\\vec v)\\cdot\\vec r`,
         `= ${sumTex(o.realTerms, o.realOfQvR)}`,
       ],
-      note:
-        Math.abs(o.realOfQvR) < 1e-9
-          ? 'It is 0 here.'
-          : 'Not 0: with this R the product is not a vector. The paper asks which R makes it 0 for every v.',
+      note: qvrNote(o, freeR),
     },
     {
       text: 'Choose R = Q*, that is r₀ = q₀ and r⃗ = −q⃗:',
@@ -105,12 +162,9 @@ export function steps(p: WhySandwichParams, o: WhySandwichOutputs): StepContent[
     {
       text: 'What is left is the vector part: the image w = Q v Q*.',
       tex: [
-        `w = Q\\,v\\,Q^{*} = ${texQuatTerms(o.sandwich)},\\qquad N(Q)^2 = ${n(o.n2)}`,
+        `w = Q\\,v\\,Q^{*} = ${texQuatTerms(o.sandwich)},\\qquad N(Q)^2 = ${n2Tex(o)}`,
       ],
-      note:
-        Math.abs(o.n2 - 1) < 1e-9
-          ? 'Q is a unit quaternion, so w has the length of v: it is v turned.'
-          : `Q is not a unit quaternion: w is v turned and stretched by N(Q)² = ${num(o.n2)}. Dividing by N(Q)², as Q v Q⁻¹ does, undoes the stretch.`,
+      note: operatorNote(o),
     },
   ];
 }
@@ -147,15 +201,15 @@ export function createPanel(_tools: PanelTools<WhySandwichParams>): DemoPanel<Wh
         realPart.element.classList.remove('ws-real--nonzero');
         verdict.textContent = 'Q = 0 has no inverse, so Q v Q⁻¹ is not defined.';
       } else {
-        const [a, b, c, d] = o.result;
-        realPart.set(texNum(a));
+        const [, b, c, d] = o.result;
+        realPart.set(o.pure ? '0' : powerTex(realWords(o)));
         const vec = texVecTerms([b, c, d], 3, false);
         rest.set(vec === '0' ? '+ 0' : vec.startsWith('-') ? vec : `+ ${vec}`);
         realPart.element.classList.toggle('ws-real--nonzero', !o.pure);
         verdict.textContent = o.pure
           ? o.alwaysPure
             ? 'Real part 0: a vector, drawn as w. It stays a vector for every v.'
-            : 'Real part 0 for this v only: change v and the real part comes back.'
+            : 'Real part 0 for this v only: for most other v it is not 0.'
           : 'Real part not 0 (highlighted): the result is not a vector. Only its vector part is drawn.';
       }
       result.dataset.pure = String(o.pure);

@@ -1,10 +1,14 @@
 // The 3D view of why-sandwich: the i, j, k axes, the vector v, the vector part q⃗ of Q, and the
 // vector part of the chosen product: solid and named w when the product is a vector, faint and named
-// "vector part" when its real part is not zero. A product that turns every v gets the arc of its turn.
-import { Group, PerspectiveCamera, Scene } from 'three';
-import { length3, normalize3, scale3 } from '../../math/index.ts';
+// "vector part" when its real part is not zero. A product that turns every v gets the arc of its turn,
+// the turn as it is said (the reader's θ, which may exceed 180°, or −θ for Q* v Q). A product that
+// also stretches (a non-unit Q) shows the two parts apart: the arc of the turn alone, from v's tip to
+// the tip of v turned (N v, marked by a dot in v's colour), then a dashed line along that vector from
+// there to w = s N v, the stretch (or shrink) by the factor s.
+import { BufferAttribute, BufferGeometry, Color, Group, Line, LineDashedMaterial, PerspectiveCamera, Scene } from 'three';
+import { length3, scale3 } from '../../math/index.ts';
 import { currentPalette } from '../../stage/palette.ts';
-import { AngleArc, Arrow, axes } from '../../stage/primitives/index.ts';
+import { AngleArc, Arrow, axes, marker } from '../../stage/primitives/index.ts';
 import type { DemoView } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
 import type { WhySandwichOutputs, WhySandwichParams } from './index.ts';
@@ -25,7 +29,12 @@ export function createView({ track }: ViewTools): DemoView<WhySandwichParams, Wh
   const w = new Arrow(track, palette.output, { label: 'w', labelHalo: halo });
   const partial = new Arrow(track, palette.output, { label: 'vector part', labelHalo: halo, opacity: 0.55 });
   const arc = new AngleArc(track, palette.output);
-  world.add(qArrow, arc, input, w, partial);
+  const turnedTip = marker(track, palette.input);
+  const stretchPositions = new Float32Array(6);
+  const stretchGeometry = track(new BufferGeometry());
+  stretchGeometry.setAttribute('position', new BufferAttribute(stretchPositions, 3));
+  const stretch = new Line(stretchGeometry, track(new LineDashedMaterial({ color: new Color(palette.output), dashSize: 0.06, gapSize: 0.04 })));
+  world.add(qArrow, arc, stretch, turnedTip, input, w, partial);
   scene.add(world);
 
   return {
@@ -41,9 +50,20 @@ export function createView({ track }: ViewTools): DemoView<WhySandwichParams, Wh
         if (o.pure) w.set([0, 0, 0], vec);
         else partial.set([0, 0, 0], vec);
       }
-      const turning = o.pure && o.alwaysPure && o.effect === 'rotation' && length3(p.v) > 1e-9;
-      if (turning) arc.set(normalize3(o.effectAxis), p.v, (o.effectAngle * Math.PI) / 180);
-      arc.visible = turning && arc.visible;
+      const turns = o.pure && o.alwaysPure && (o.effect === 'rotation' || o.effect === 'rotation-scale') && length3(p.v) > 0;
+      if (turns) arc.set(o.effectAxis, p.v, (o.effectAngle * Math.PI) / 180);
+      arc.visible = turns && arc.visible;
+      const stretches = turns && o.effect === 'rotation-scale';
+      turnedTip.visible = stretches;
+      stretch.visible = stretches;
+      if (stretches) {
+        const t = o.effectTurned;
+        turnedTip.position.set(t[0], t[1], t[2]);
+        stretchPositions.set([t[0], t[1], t[2], vec[0], vec[1], vec[2]]);
+        (stretchGeometry.getAttribute('position') as BufferAttribute).needsUpdate = true;
+        stretchGeometry.computeBoundingSphere();
+        stretch.computeLineDistances();
+      }
       // Keep a very long q⃗ (a large free Q) from leaving the picture, and zoom out (without moving
       // the camera, so that orbiting is not disturbed) when v or the result is long.
       const len = length3(qv);
