@@ -63,6 +63,9 @@ test.describe('axis-angle-matrix', () => {
     const detail = page.locator('.aam-detail');
     await expect(detail.locator('.aam-where')).toHaveText('Row 3, column 1:');
     await expect(detail.locator('.aam-meaning')).toContainText('Column 1 is where i goes: R i = (0, 1, 0)');
+    // About (1, 1, 1) the print is right, and the words say why (not "along i, j or k").
+    await expect(detail.locator('.aam-printed')).toContainText('Here the two agree: the difference is 0 because the y and z components of û are equal.');
+    await expect(page.locator('.demo-readouts')).toContainText('Eq. 1 as printed agrees here: both differences are 0, because û = (1, 1, 1)/√3.');
     // The column's arrow R i is drawn along j.
     await expectAt(page, new Vector3(0, 0.9, 0), PURPLE, 'the arrow R i');
     // The misprint: with û = (2, 3, 6)/7 the printed entry differs and the print is no rotation.
@@ -70,10 +73,10 @@ test.describe('axis-angle-matrix', () => {
     await page.getByRole('checkbox', { name: /as printed/ }).check();
     await settle(page);
     await expect(detail.locator('.aam-printed')).toContainText('The paper prints this entry as');
-    await expect(detail.locator('.aam-printed')).toContainText('no longer a rotation');
+    await expect(detail.locator('.aam-printed')).toContainText('the printed matrix is not a rotation');
     await expect(page.locator('.demo-readouts')).toContainText('not a rotation');
     await page.getByRole('button', { name: 'k (z)', exact: true }).click();
     await settle(page);
-    await expect(detail.locator('.aam-printed')).toContainText('Here the two agree');
+    await expect(detail.locator('.aam-printed')).toContainText('Here the two agree: the difference is 0 because the x component of û is 0.');
   });
 });

@@ -52,7 +52,11 @@ test.describe('errata', () => {
         expect(await card.locator('[data-role="printed"] .tex-boxed').count()).toBe(entries.length);
       }
       await expect(page.locator('.er-card[data-item="term3"]')).toHaveAttribute('data-fails', 'true');
-      await expect(page.locator('.demo-summary')).toContainText('5 of the 5 printed formulas give a wrong result');
+      // §3's two steps (ERRATA 12) fail too: (v × q⃗)·w = −sin β |v across û|² is not 0 for β in 20°–120°.
+      await expect(page.locator('.er-card[data-item="triple"]')).toHaveAttribute('data-fails', 'true');
+      // §3's closure claim (ERRATA 11) fails on the reader's Q only at β = ±90° or ±270°.
+      const failing = angle === 90 ? 7 : 6;
+      await expect(page.locator('.demo-summary')).toContainText(`${failing} of the 7 printed formulas and claims that can be tried on these numbers are wrong for them`);
     }
   });
 
@@ -85,12 +89,29 @@ test.describe('errata', () => {
     }
     // (2 + i)(1 + 3j) = 2 + 6j + i + 3ij = 5 + i + 6j: |z1|²|z2|² = 5 · 10 = 50, |z1 z2|² = 25 + 1 + 36 = 62.
     await expect(table.locator('.er-verdict')).toContainText('50 ≠ 62');
+
+    // ERRATA 11 on the real angle field: at β = 90° the reader's Q·Q is pure.
+    await page.getByLabel('Show', { exact: true }).selectOption('closure');
+    const closure = page.locator('.er-card[data-item="closure"]');
+    await expect(closure).toBeVisible();
+    await expect(closure).toHaveAttribute('data-fails', 'false');
+    await page.getByRole('textbox', { name: 'Angle β in degrees' }).fill('90');
+    await settle(page);
+    await expect(closure).toHaveAttribute('data-fails', 'true');
+    await expect(closure.locator('.er-verdict')).toContainText('so Q·Q is pure');
+    // ERRATA 13 and 14: fixed numbers and a table number, the same for any settings.
+    await page.getByLabel('Show', { exact: true }).selectOption('example');
+    await expect(page.locator('.er-card[data-item="example"] .er-verdict')).toHaveText(
+      'Read literally, the printed line adds up to 1.414k = √2 k, not k; the corrected line adds up to k, as the Hamilton product gives: Q j Q* = k.',
+    );
+    await page.getByLabel('Show', { exact: true }).selectOption('table3');
+    await expect(page.locator('.er-card[data-item="table3"] .er-mark')).toHaveText(['Table 1', 'Table 3']);
   });
 
-  test('article: the errata demo mounts in §5 with all six cards', async ({ page }) => {
+  test('article: the errata demo mounts in §5 with all ten cards', async ({ page }) => {
     await page.goto('index.html#demo-errata');
     const figure = page.locator('#demo-errata');
-    await expect(figure.locator('.er-card')).toHaveCount(6);
+    await expect(figure.locator('.er-card')).toHaveCount(10);
     await expect(figure.locator('.demo-summary')).toContainText('printed formulas');
   });
 });

@@ -1,6 +1,6 @@
 // matrix-form on the built site: the three terms of eq. 11 drawn head to tail (each arrow's head where
 // the running sum computed in the test puts it, the last one at w), the matrices against three.js, and
-// the transpose as the clockwise turn, through the real checkbox and through the article's URL.
+// the transpose as the turn by −θ (eq. 1's matrix for the opposite angle), through the real checkbox and through the article's URL.
 import type { Page } from '@playwright/test';
 import { Matrix4, Quaternion, Vector3 } from 'three';
 import { TERM_COLOURS } from '../../src/demos/matrix-form/view.ts';
@@ -68,7 +68,7 @@ test.describe('matrix-form', () => {
     await expectHeadToTail(page, [0, 0, 1], 120, [1, 0, 1]);
     const expected = rowMajor([0, 0, 1], 120);
     for (const key of ['quaternion', 'glrotated']) (await values(page, key)).forEach((x, i) => expect(x, `${key}[${i}]`).toBeCloseTo(expected[i]!, 12));
-    await expect(page.locator('.mf-diff')).toContainText('Largest difference between M(Q) and R_u(β): 0.');
+    await expect(page.locator('.mf-diff')).toContainText('Largest difference between M(Q) and R_u(θ): 0.');
     await expect(page.locator('.demo-summary')).toHaveText(
       'The matrix of Q turns (1, 0, 1) by 120° about k to (−0.5, 0.866, 1), the sum of the three terms; it equals the glRotated matrix of eq. 1.',
     );
@@ -82,7 +82,10 @@ test.describe('matrix-form', () => {
     await settle(page);
     await expectHeadToTail(page, [0.5, -0.3, 1], 110, [1, 0.2, 0.8], true);
     await expect(page.locator('.mf-card[data-matrix="transpose"] .mf-badge')).toBeVisible();
-    await expect(page.locator('.demo-summary')).toContainText('clockwise');
+    await expect(page.locator('.demo-summary')).toContainText('by −110° about');
+    await expect(page.locator('.demo-summary')).toContainText('(110° clockwise, seen from the tip of the axis)');
+    await expect(page.locator('.demo-summary')).toContainText('it equals the glRotated matrix of eq. 1 for the opposite angle, −110°.');
+    await expect(page.locator('.mf-card[data-matrix="transpose"] .mf-note')).toContainText("which is eq. 1's R_u(−θ)");
     const m = rowMajor([0.5, -0.3, 1], 110);
     const t = await values(page, 'transpose');
     [0, 3, 6, 1, 4, 7, 2, 5, 8].forEach((j, i) => expect(t[i]).toBeCloseTo(m[j]!, 12));
@@ -94,7 +97,7 @@ test.describe('matrix-form', () => {
     await waitForPane(page, KEY);
     let expected = rowMajor([-1, 0.5, 2], -50);
     (await values(page, 'quaternion')).forEach((x, i) => expect(x).toBeCloseTo(expected[i]!, 12));
-    await figure.getByRole('slider', { name: 'Angle β' }).fill('200');
+    await figure.getByRole('slider', { name: 'Turn θ' }).fill('200');
     await settle(page);
     expected = rowMajor([-1, 0.5, 2], 200);
     (await values(page, 'quaternion')).forEach((x, i) => expect(x).toBeCloseTo(expected[i]!, 12));

@@ -3,13 +3,13 @@
 // the axis û through the origin. The printed eq. 1 has two wrong entries in its third row (ERRATA 1);
 // the toggle draws what that matrix would do.
 import './style.css';
-import { axisAngleMatrix4, degToRad, determinant3, maxAbsDiff, normalize3 } from '../../math/index.ts';
-import type { Mat3, Mat4 } from '../../math/index.ts';
+import { angle3, axisAngleMatrix4, degToRad, determinant3, length3, maxAbsDiff, normalize3, radToDeg } from '../../math/index.ts';
+import type { Mat3, Mat4, Vec3 } from '../../math/index.ts';
 import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo, type Readout } from '../contract.ts';
-import { deg, num, texNum, texVec, vecWords } from '../format.ts';
+import { deg, degKeep, num, texNum, texVec, vecWords } from '../format.ts';
 import { createPanel } from './panel.ts';
-import { printedMatrix4 } from './terms.ts';
+import { SHOWN_TOLERANCE, notRotationWhy, printedMatrix4, type MisprintVerdict } from './terms.ts';
 
 const params = [
   basisAxis({ default: [2, 3, 6], help: 'The axis of glRotated; any non-zero vector, normalised to û before use.', morePresets: [{ label: '(2, 3, 6)', value: [2, 3, 6] }] }),
@@ -56,6 +56,23 @@ function orthogonalityError(m: Mat3): number {
   return worst;
 }
 
+/**
+ * Why the whole printed matrix is exactly right here, or null. Both misprinted entries vanish exactly
+ * when c = 1, or when û = ±i, ±j, ±k or ±(1, 1, 1)/√3 (terms.ts derives it); the axis is tested as the
+ * reader set it (normalising keeps its zeros and equal components).
+ */
+export function exactAgreement(axis: Vec3, angleDeg: number): string | null {
+  const [x, y, z] = axis;
+  const sign = (a: number): string => (a > 0 ? '' : '−');
+  const reasons: string[] = [];
+  if (angleDeg % 360 === 0) reasons.push(`β = ${deg(angleDeg)}, a whole number of turns (c = 1)`);
+  if (y === 0 && z === 0) reasons.push(`û = ${sign(x)}i`);
+  else if (x === 0 && z === 0) reasons.push(`û = ${sign(y)}j`);
+  else if (x === 0 && y === 0) reasons.push(`û = ${sign(z)}k`);
+  else if (x === y && y === z) reasons.push(`û = ${sign(x)}(1, 1, 1)/√3`);
+  return reasons.length ? reasons.join(' and ') : null;
+}
+
 export function compute(p: AxisAngleMatrixParams) {
   const unitAxis = normalize3(p.axis);
   const beta = degToRad(p.angle);
@@ -65,24 +82,70 @@ export function compute(p: AxisAngleMatrixParams) {
   const printed = printedMatrix4(unitAxis, c, s);
   const r3 = block3(matrix);
   const p3 = block3(printed);
+  // Printed − correct, entry by entry, in the two entries that differ (row 3, columns 1 and 2).
+  const diff31 = printed[8] - matrix[8];
+  const diff32 = printed[9] - matrix[9];
+  const misprintGap = maxAbsDiff(printed, matrix);
+  const exact = exactAgreement(p.axis, p.angle);
+  const misprintVerdict: MisprintVerdict['kind'] = exact !== null ? 'exact' : misprintGap < SHOWN_TOLERANCE ? 'hidden' : 'shown';
+  const printedI = column(printed, 0);
+  const printedJ = column(printed, 1);
+  const printedK = column(printed, 2);
   return {
     unitAxis,
     c,
     s,
     matrix,
     printed,
-    /** Largest difference between the printed and the correct matrix (0 for an axis along i, j or k). */
-    misprintGap: maxAbsDiff(printed, matrix),
+    /** Largest difference between the printed and the correct matrix (0 when `exactReason` is not null). */
+    misprintGap,
+    diff31,
+    diff32,
+    /** Why the printed matrix is exactly right for these parameters, or null when it is not. */
+    exactReason: exact,
+    /** 'exact': right; 'hidden': wrong by less than SHOWN_TOLERANCE; 'shown': wrong by more. */
+    misprintVerdict,
     det: determinant3(r3),
     orthogonality: orthogonalityError(r3),
     printedDet: determinant3(p3),
     printedOrthogonality: orthogonalityError(p3),
+    /** Where the printed matrix sends i, j and k (its columns), and what that does to the F. */
+    printedI,
+    printedJ,
+    printedK,
+    /** The F lies in the j–k plane: its thickness is along i, its bars along j, its stem along k. */
+    printedStretch: [length3(printedI), length3(printedJ), length3(printedK)] as const,
+    /** The angle between the images of the bars (j) and the stem (k), degrees; null if one is 0. */
+    printedBarStemAngle: length3(printedJ) > 1e-12 && length3(printedK) > 1e-12 ? radToDeg(angle3(printedJ, printedK)) : null,
     imageI: column(matrix, 0),
     imageJ: column(matrix, 1),
     imageK: column(matrix, 2),
   };
 }
 export type AxisAngleMatrixOutputs = ReturnType<typeof compute>;
+
+/** The verdict on eq. 1 as printed, for the readout "As printed". */
+export function printedVerdictWords(o: AxisAngleMatrixOutputs): string {
+  switch (o.misprintVerdict) {
+    case 'exact':
+      return `Eq. 1 as printed agrees here: both differences are 0, because ${o.exactReason}.`;
+    case 'hidden':
+      return 'Eq. 1 as printed is off here by less than 0.001, which the three decimals shown can hide; it is not right, though: both differences are 0 only when û is ±i, ±j, ±k or ±(1, 1, 1)/√3, or β is a whole number of turns.';
+    case 'shown': {
+      const row = (m: Mat4): string => [m[8], m[9], m[10]].map((x) => num(x)).join(', ');
+      return `Row 3 as printed is (${row(o.printed)}), not (${row(o.matrix)}): the printed matrix is not a rotation (${notRotationWhy(o.printedDet)}).`;
+    }
+  }
+}
+
+/** What the printed matrix does to the F, for the readout shown while the printed F is drawn. */
+export function printedFWords(o: AxisAngleMatrixOutputs): string {
+  const [ti, bj, sk] = o.printedStretch.map((x) => num(x));
+  const angle = o.printedBarStemAngle;
+  // Angles are written to one decimal: within 0.05° of 90° the sentence would show 90° anyway.
+  const meet = angle === null ? '' : Math.abs(angle - 90) < 0.05 ? ', and bars and stem still meet at 90°' : `, and bars and stem meet at ${deg(angle)}, not 90°`;
+  return `Eq. 1 as printed sends i to ${vecWords(o.printedI)}, j to ${vecWords(o.printedJ)} and k to ${vecWords(o.printedK)} (determinant ${num(o.printedDet)}): it multiplies the F's thickness (along i) by ${ti}, its bars (along j) by ${bj} and its stem (along k) by ${sk}${meet}.`;
+}
 
 export default defineDemo({
   id: 'axis-angle-matrix',
@@ -105,17 +168,17 @@ export default defineDemo({
       { label: 's', tex: `s = \\sin ${texNum(p.angle, 1)}^\\circ = ${texNum(o.s)}` },
       { label: 'A rotation?', tex: `\\det R = ${texNum(o.det)},\\ R^{\\mathsf T}R = I` },
     ];
-    rows.push({
-      label: 'As printed',
-      text:
-        o.misprintGap < 1e-9
-          ? 'Eq. 1 as printed agrees here: û lies along i, j or k (or β = 0).'
-          : `Row 3 as printed is (${[o.printed[8], o.printed[9], o.printed[10]].map((x) => num(x)).join(', ')}), determinant ${num(o.printedDet)}: not a rotation.`,
-    });
+    rows.push(
+      // Printed − correct in the two misprinted entries, entry by entry.
+      { label: 'Printed − correct, (3, 1)', tex: `(1-c)\\,u_x(u_y - u_z) = ${texNum(o.diff31)}` },
+      { label: 'Printed − correct, (3, 2)', tex: `(1-c)\\,u_z(u_x - u_y) = ${texNum(o.diff32)}` },
+      { label: 'As printed', text: printedVerdictWords(o) },
+    );
+    if (p.printed) rows.push({ label: 'The F as printed', text: printedFWords(o) });
     return rows;
   },
   describe(p, o) {
-    return `glRotated(${num(p.angle, 1)}, ${o.unitAxis.map((x) => num(x)).join(', ')}) puts c = ${num(o.c)} and s = ${num(o.s)} into eq. 1 and turns the F ${deg(p.angle)} about ${vecWords(o.unitAxis)}: i goes to ${vecWords(o.imageI)}, j to ${vecWords(o.imageJ)}, k to ${vecWords(o.imageK)}.`;
+    return `glRotated(${num(p.angle, 1)}, ${o.unitAxis.map((x) => num(x)).join(', ')}) puts c = ${num(o.c)} and s = ${num(o.s)} into eq. 1 and turns the F ${degKeep(p.angle)} about ${vecWords(o.unitAxis)}: i goes to ${vecWords(o.imageI)}, j to ${vecWords(o.imageJ)}, k to ${vecWords(o.imageK)}.`;
   },
   panel: createPanel,
   loadView: () => import('./view.ts').then((m) => m.createView),

@@ -6,7 +6,18 @@ import { num } from '../format.ts';
 import { h, keyboardScrollable } from '../../ui/dom.ts';
 import { renderTex } from '../../ui/tex.ts';
 import type { AxisAngleMatrixOutputs, AxisAngleMatrixParams } from './index.ts';
-import { PRINTED_RULES, RULES, ruleSubstitutedTex, ruleTex, ruleValue, type EntryRule } from './terms.ts';
+import {
+  MISPRINT,
+  PRINTED_RULES,
+  RULES,
+  entryVerdictWords,
+  misprintSubstitutedTex,
+  ruleSubstitutedTex,
+  ruleTex,
+  ruleValue,
+  type EntryRule,
+  type MisprintedEntry,
+} from './terms.ts';
 
 export const CELL_KEY = 'cell';
 const UNITS = ['i', 'j', 'k'] as const;
@@ -113,18 +124,17 @@ export function createPanel(tools: PanelTools<AxisAngleMatrixParams>): DemoPanel
     const wrong = PRINTED_RULES[selected];
     printed.replaceChildren();
     if (wrong) {
+      const entry = selected as MisprintedEntry;
       const eq = h('span');
       renderTex(eq, `${ruleTex(wrong)} = ${ruleSubstitutedTex(wrong, u, o.c, o.s)}`);
-      const gap = Math.abs(ruleValue(wrong, u, o.c, o.s) - ruleValue(rule, u, o.c, o.s));
+      // Printed − correct, entry-wise (the formula of terms.ts equals it).
+      const difference = ruleValue(wrong, u, o.c, o.s) - ruleValue(rule, u, o.c, o.s);
+      const gapEq = keyboardScrollable(h('div', { class: 'aam-eq' }));
+      renderTex(gapEq, `P_{${row + 1}${col + 1}} - R_{${row + 1}${col + 1}} = ${MISPRINT[entry].tex} = ${misprintSubstitutedTex(entry, u, o.c, difference)}`);
       printed.append(
-        h('p', {}, h('span', { class: 'erratum-tag' }, 'Erratum'), ' The paper prints this entry as ', eq, '.'),
-        h(
-          'p',
-          {},
-          gap < 5e-4
-            ? 'Here the two agree, because û lies along a coordinate axis or β is 0: the misprint only shows for other axes.'
-            : `That is off by ${num(gap)}: the printed matrix is no longer a rotation (its determinant is ${num(o.printedDet)}, not 1).`,
-        ),
+        h('p', {}, h('span', { class: 'erratum-tag' }, 'Erratum'), ' The paper prints this entry as ', eq, '. Printed minus correct:'),
+        gapEq,
+        h('p', {}, entryVerdictWords(entry, p.axis, p.angle, difference, o.printedDet)),
       );
     }
   }

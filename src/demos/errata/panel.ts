@@ -1,14 +1,16 @@
 // The errata panel: one card per misprint. Each shows the formula as printed and as corrected, the
 // entries that differ boxed (and named in words), the same two with the reader's numbers, and a
-// live check: what the printed version gives for the reader's v against the corrected one. The
-// numeric matrices carry their entries at full precision in data-values, for checking.
+// live check: what the printed version gives for the reader's numbers against the corrected one
+// (§4's worked example and §6's table number do not take the reader's numbers: their cards show
+// the fixed values). The numeric matrices carry their entries at full precision in data-values.
 import type { Mat3 } from '../../math/index.ts';
 import { h, keyboardScrollable } from '../../ui/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
-import { num, texNum, texVec } from '../format.ts';
+import { num, texNum, texQuat, texVec } from '../format.ts';
 import { texSlot, type TexSlot } from '../rotate-vector/panel-kit.ts';
 import { PRINTED_SUM, PRINTED_TWENTY_SQUARED, type ItemId } from './data.ts';
 import type { ErrataOutputs, ErrataParams } from './index.ts';
+import { closureVerdict, exampleVerdict, matrixVerdict, term3Verdict, tripleVerdict, type MatrixItemId } from './words.ts';
 
 /** A row-major 3×3 matrix of TeX entries, the masked ones boxed. */
 function texGrid(entries: readonly string[], mask: readonly number[]): string {
@@ -34,14 +36,13 @@ export function whereWords(mask: readonly number[]): string {
 }
 
 interface MatrixSpec {
-  readonly id: Exclude<ItemId, 'term3' | 'table1'>;
+  readonly id: MatrixItemId;
   readonly title: string;
   readonly what: string;
   readonly name: string;
   readonly printed: readonly string[];
   readonly correct: readonly string[];
   readonly mask: readonly number[];
-  readonly luck: string;
   readonly note?: string;
 }
 
@@ -65,7 +66,6 @@ const MATRICES: readonly MatrixSpec[] = [
     printed: [...EQ1_TOP, '(1-c)u_x u_y - s u_y', '(1-c)u_x u_z + s u_x', 'c + (1-c)u_z^2'],
     correct: [...EQ1_TOP, '(1-c)u_x u_z - s u_y', '(1-c)u_y u_z + s u_x', 'c + (1-c)u_z^2'],
     mask: [0, 0, 0, 0, 0, 0, 1, 1, 0],
-    luck: 'The two rows agree when the axis is i, j or k, or along (1, 1, 1), or for a whole number of turns: try an axis like (1, 2, 3).',
     note: 'The printed 4×4 matrix also lacks a 0 in its last row: it reads 0 0 1 where 0 0 0 1 is meant.',
   },
   {
@@ -76,7 +76,6 @@ const MATRICES: readonly MatrixSpec[] = [
     printed: [D, '0', D, '0', D, '0', '0', '0', D],
     correct: [D, '0', '0', '0', D, '0', '0', '0', D],
     mask: [0, 0, 1, 0, 0, 0, 0, 0, 0],
-    luck: 'The stray entry multiplies v₃: it does nothing when v₃ = 0, or when 2q₀² − 1 = cos β = 0 (β = 90°).',
   },
   {
     id: 'term2',
@@ -86,7 +85,6 @@ const MATRICES: readonly MatrixSpec[] = [
     printed: [...T2, '2q_3'],
     correct: [...T2, '2q_3^2'],
     mask: [0, 0, 0, 0, 0, 0, 0, 0, 1],
-    luck: '2q₃ and 2q₃² agree only when q₃ is 0 or 1, and the entry multiplies v₃.',
   },
   {
     id: 'final',
@@ -96,7 +94,6 @@ const MATRICES: readonly MatrixSpec[] = [
     printed: ['2q_0^2 - 1 + 2q_1^2', '2q_1q_2 - 2q_0q_3', '2q_0^2 - 1', ...FINAL_REST],
     correct: ['2q_0^2 - 1 + 2q_1^2', '2q_1q_2 - 2q_0q_3', '2q_1q_3 + 2q_0q_2', ...FINAL_REST],
     mask: [0, 0, 1, 0, 0, 0, 0, 0, 0],
-    luck: 'The wrong entry multiplies v₃, and 2q₀² − 1 equals 2q₁q₃ + 2q₀q₂ only by chance.',
   },
 ];
 
@@ -117,6 +114,16 @@ function verdictLine(): HTMLElement {
 function setVerdict(el: HTMLElement, fails: boolean, failText: string, okText: string): void {
   el.textContent = fails ? failText : okText;
   el.classList.toggle('er-verdict--fails', fails);
+}
+
+function showVerdict(el: HTMLElement, v: { readonly fails: boolean; readonly text: string }): void {
+  setVerdict(el, v.fails, v.text, v.text);
+}
+
+/** A quoted sentence of the paper (or its correction), with some words marked as boxed. */
+function quote(label: string, parts: readonly (string | { readonly mark: string })[], key?: string): HTMLElement {
+  const body = h('p', { class: 'er-quote' }, ...parts.map((x) => (typeof x === 'string' ? x : h('span', { class: 'er-mark' }, x.mark))));
+  return h('div', { class: 'er-formula', 'data-role': key }, h('p', { class: 'er-formula-label' }, label), body);
 }
 
 function matrixCard(spec: MatrixSpec): Card {
@@ -144,29 +151,20 @@ function matrixCard(spec: MatrixSpec): Card {
   return {
     id: spec.id,
     element,
-    update(_p, o) {
+    update(p, o) {
       const printed = o[`${key}Printed`];
       const correct = o[`${key}Correct`];
       const mask = o[`${key}Mask`];
       const pv = o[`${key}PrintedV`];
       const cv = o[`${key}CorrectV`];
-      const gap = o[`${key}Gap`];
       printedNum.set(numGrid(printed, mask));
       correctNum.set(numGrid(correct, mask));
       printedNumBox.dataset.values = printed.join(',');
       correctNumBox.dataset.values = correct.join(',');
       check.set(`\\text{printed: } ${texVec(pv)} \\qquad \\text{corrected: } ${texVec(cv)}`);
-      const fails = gap > 1e-9;
-      const extra =
-        key === 'eq1' ? ` It does not even keep lengths: |v| = ${num(o.vLength)}, but the printed matrix gives a vector of length ${num(o.eq1PrintedLength)}.` : '';
-      const where = whereWords(mask);
-      setVerdict(
-        verdict,
-        fails,
-        `The printed formula fails here: its result is off by up to ${num(gap)} (the boxed entries, ${where}, differ).${extra}`,
-        `The two agree for these numbers, by luck. ${spec.luck}`,
-      );
-      element.dataset.fails = String(fails);
+      const v = matrixVerdict(key, p, o, whereWords(mask));
+      showVerdict(verdict, v);
+      element.dataset.fails = String(v.fails);
     },
   };
 }
@@ -194,16 +192,11 @@ function term3Card(): Card {
   return {
     id: 'term3',
     element,
-    update(_p, o) {
+    update(p, o) {
       check.set(`2q_0^2(\\vec v\\times\\vec q) = ${texVec(o.term3LabelV)} \\qquad \\text{matrix}\\cdot v = 2q_0(\\vec q\\times\\vec v) = ${texVec(o.term3MatrixV)}`);
-      const fails = o.term3Gap > 1e-9;
-      setVerdict(
-        verdict,
-        fails,
-        `The printed label fails here: it is off from what the matrix gives by up to ${num(o.term3Gap)}.`,
-        'The two agree for these numbers, by luck: they are equal only when q₀ is 0 or −1, or when v is along q⃗.',
-      );
-      element.dataset.fails = String(fails);
+      const v = term3Verdict(p, o);
+      showVerdict(verdict, v);
+      element.dataset.fails = String(v.fails);
     },
   };
 }
@@ -270,8 +263,161 @@ function table1Card(): Card {
   };
 }
 
+const SQ = '\\tfrac{\\sqrt{2}}{2}';
+
+function closureCard(): Card {
+  const check = texSlot(true);
+  const always = texSlot(true);
+  const verdict = verdictLine();
+  const element = h(
+    'article',
+    { class: 'er-card', 'data-item': 'closure', 'aria-labelledby': 'er-closure-title' },
+    h('h3', { class: 'er-title', id: 'er-closure-title' }, '§3: “closed under multiplication”'),
+    h(
+      'p',
+      { class: 'er-what' },
+      'The paper says that the quaternions that are not pure (whose real part is not 0) are closed under multiplication. They are not: (1 + i)(1 + i) = 1 + 2i + i² = 2i, which is pure. The argument needs only that a product with a pure quaternion is in general not pure, which the section shows. Boxed: the wrong words.',
+    ),
+    h(
+      'div',
+      { class: 'er-pair' },
+      quote('Printed', ['“… the set of quaternions except pure quaternions … ', { mark: 'are closed under multiplication' }, '.”']),
+      quote('Corrected', ['The quaternions that are not pure ', { mark: 'are not closed under multiplication' }, ': (1 + i)(1 + i) = 2i is pure.']),
+    ),
+    h('div', { class: 'er-formula', 'data-role': 'always' }, h('p', { class: 'er-formula-label' }, 'For any numbers'), always.element),
+    h('div', { class: 'er-check' }, h('p', { class: 'er-formula-label' }, 'Live check: your Q times itself'), check.element, verdict),
+  );
+  return {
+    id: 'closure',
+    element,
+    update(p, o) {
+      always.set(`(1 + i)(1 + i) = ${texQuat(o.closureOnePlusI)}`);
+      check.set(
+        `\\begin{aligned} Q &= \\cos\\tfrac{\\beta}{2} + \\hat u\\sin\\tfrac{\\beta}{2} = ${texQuat(o.q)} \\\\ Q\\cdot Q &= ${texQuat(o.closureSquare)} = \\cos\\beta + \\hat u\\sin\\beta \\end{aligned}`,
+      );
+      const v = closureVerdict(p, o);
+      showVerdict(verdict, v);
+      element.dataset.fails = String(v.fails);
+    },
+  };
+}
+
+function tripleCard(): Card {
+  const printed = texSlot(true);
+  const corrected = texSlot(true);
+  const numbers = texSlot(true);
+  const check = texSlot(true);
+  const verdict = verdictLine();
+  const P = '\\vec p';
+  const Qv = '\\vec q';
+  const Rv = '\\vec r';
+  const steps = (swap: string, sign: string, last: string): string =>
+    `\\begin{aligned} (${P}\\times ${Qv})\\cdot ${Rv} &= \\boxed{${swap}} \\\\ -q_0(${Qv}\\cdot ${P}) - q_0(${P}\\cdot ${Rv}) &= -q_0(${Qv} \\boxed{${sign}} ${Rv})\\cdot ${P} \\\\ \\text{real part of } Q\\,${P}\\,R &= ${last} \\end{aligned}`;
+  printed.set(steps(`(${P}\\times ${Rv})\\cdot ${Qv}`, '-', `-q_0(${Qv} - ${Rv})\\cdot ${P} + (${P}\\times ${Rv})\\cdot ${Qv}`));
+  corrected.set(steps(`-(${P}\\times ${Rv})\\cdot ${Qv}`, '+', `-q_0(${Qv} + ${Rv})\\cdot ${P} - (${P}\\times ${Rv})\\cdot ${Qv}`));
+  const element = h(
+    'article',
+    { class: 'er-card', 'data-item': 'triple', 'aria-labelledby': 'er-triple-title' },
+    h('h3', { class: 'er-title', id: 'er-triple-title' }, '§3: the real part of Q p⃗ R'),
+    h(
+      'p',
+      { class: 'er-what' },
+      'Two sign slips, with R = r₀ + r⃗ and the paper’s step r₀ = q₀. By the scalar triple product, (p⃗ × q⃗)·r⃗ = −(p⃗ × r⃗)·q⃗: the paper drops the minus. And −q₀(q⃗·p⃗) − q₀(p⃗·r⃗) is −q₀(q⃗ + r⃗)·p⃗: the paper writes q⃗ − r⃗. The conclusion R = Q* is right: with r⃗ = −q⃗ the corrected real part is 0 for every p⃗. It does not follow from the printed line, which is 0 for every p⃗ at r⃗ = q⃗ instead. Boxed: the slips.',
+    ),
+    h('div', { class: 'er-pair er-pair--stack' }, labelled('Printed', printed), labelled('Corrected', corrected)),
+    h(
+      'div',
+      { class: 'er-check' },
+      h('p', { class: 'er-formula-label' }, 'Live check: p⃗ = v, q⃗ = the vector part of your Q, and r⃗ = w = Q v Q*, the turned v (out of the plane of p⃗ and q⃗ unless β is a multiple of 180° or v is 0 or along û)'),
+      numbers.element,
+      check.element,
+      verdict,
+    ),
+  );
+  return {
+    id: 'triple',
+    element,
+    update(p, o) {
+      numbers.set(`${P} = ${texVec(p.v)},\\ ${Qv} = ${texVec(o.tripleQVector)},\\ ${Rv} = ${texVec(o.tripleR)},\\ r_0 = q_0 = ${texNum(o.tripleQ0)}`);
+      check.set(
+        `\\begin{aligned} (${P}\\times ${Qv})\\cdot ${Rv} &= ${texNum(o.triplePQR)}, & (${P}\\times ${Rv})\\cdot ${Qv} &= ${texNum(o.triplePRQ)} \\\\ -q_0(${Qv}\\cdot ${P}) - q_0(${P}\\cdot ${Rv}) &= ${texNum(o.tripleUngrouped)}, & -q_0(${Qv} - ${Rv})\\cdot ${P} &= ${texNum(o.tripleGroupedPrinted)} \\\\ \\text{real part of } Q\\,${P}\\,R &= ${texNum(o.tripleReal)}, & \\text{printed line} &= ${texNum(o.triplePrintedLine)} \\\\ \\text{real part of } Q\\,${P}\\,Q^{*} &= ${texNum(o.tripleRealAtConjugate)}, & \\text{printed line at } ${Rv} = -${Qv} &= ${texNum(o.triplePrintedLineAtConjugate)} \\end{aligned}`,
+      );
+      const v = tripleVerdict(p, o);
+      showVerdict(verdict, v);
+      element.dataset.fails = String(v.fails);
+    },
+  };
+}
+
+function exampleCard(): Card {
+  const printed = texSlot(true);
+  const corrected = texSlot(true);
+  const check = texSlot(true);
+  const verdict = verdictLine();
+  const a = `\\left(j${SQ} + ${SQ}k\\right)`;
+  const det = (row: string): string => `\\begin{vmatrix} i & j & k \\\\ 0 & ${SQ} & ${SQ} \\\\ ${row} & 0 & 0 \\end{vmatrix}`;
+  printed.set(
+    `\\begin{aligned} &= \\boxed{j${SQ} + ${SQ}k} + ${det(`\\boxed{${SQ}}`)} \\\\ &= \\boxed{j${SQ} + ${SQ}k} \\boxed{- j${SQ} + ${SQ}k} \\\\ &= k \\end{aligned}`,
+  );
+  corrected.set(
+    `\\begin{aligned} &= ${SQ}${a} + ${det(`-${SQ}`)} \\\\ &= \\tfrac12 j + \\tfrac12 k - \\tfrac12 j + \\tfrac12 k \\\\ &= k \\end{aligned}`,
+  );
+  const element = h(
+    'article',
+    { class: 'er-card', 'data-item': 'example', 'aria-labelledby': 'er-example-title' },
+    h('h3', { class: 'er-title', id: 'er-example-title' }, '§4: the worked example Q j Q*'),
+    h(
+      'p',
+      { class: 'er-what' },
+      'The example turns j by 90° about i with Q = cos 45° + i sin 45° = √2/2 + (√2/2) i. After Q j = (√2/2) j + (√2/2) k comes the factor Q* = √2/2 − (√2/2) i: its scalar √2/2 times Q j is ½ j + ½ k, and the cross product takes −(√2/2) i. The paper writes the first as (√2/2) j + (√2/2) k, √2 times too large, and the cross product with +(√2/2) i; the next line has the cross product’s right signs but again √2/2 where ½ is meant. Read literally that line is √2 k; the result k is right. These are the paper’s fixed numbers, not yours. Boxed: the slips.',
+    ),
+    h('div', { class: 'er-pair' }, labelled('Printed', printed), labelled('Corrected', corrected)),
+    h('div', { class: 'er-check' }, h('p', { class: 'er-formula-label' }, 'Computed (the same for any settings)'), check.element, verdict),
+  );
+  return {
+    id: 'example',
+    element,
+    update(_p, o) {
+      check.set(
+        `\\begin{aligned} Q &= ${texQuat(o.exampleQ)}, \\quad Q\\,j = ${texQuat(o.exampleQv)} \\\\ \\text{printed determinant, with } +${SQ}\\,i &= ${texVec(o.examplePrintedCross)} \\\\ \\text{printed line, read literally} &= ${texVec(o.examplePrintedScaled)} + ${texVec(o.examplePrintedCrossTerm)} = ${texVec(o.examplePrintedSum)} \\\\ \\text{corrected line} &= ${texVec(o.exampleScaled)} + ${texVec(o.exampleCross)} = ${texVec(o.exampleSum)} \\\\ Q\\,j\\,Q^{*} &= ${texQuat(o.exampleProduct)} \\end{aligned}`,
+      );
+      showVerdict(verdict, { fails: true, text: exampleVerdict(o) });
+      element.dataset.fails = 'true';
+    },
+  };
+}
+
+function table3Card(): Card {
+  const element = h(
+    'article',
+    { class: 'er-card', 'data-item': 'table3', 'aria-labelledby': 'er-table3-title' },
+    h('h3', { class: 'er-title', id: 'er-table3-title' }, '§6: “the Simulation Algorithm of Table 1”'),
+    h(
+      'p',
+      { class: 'er-what' },
+      '§6 sends the reader to Table 1 for the simulation algorithm. The algorithm is Table 3 (“Algorithm to simulate quaternion”); Table 1 is Hamilton’s triplets, in §2. A slip in the text: there is nothing to compute. Boxed: the table number.',
+    ),
+    h(
+      'div',
+      { class: 'er-pair' },
+      quote('Printed', ['“To Use Quaternion in a program, the Simulation Algorithm of ', { mark: 'Table 1' }, ' can be used.”']),
+      quote('Corrected', ['To use quaternions in a program, the simulation algorithm of ', { mark: 'Table 3' }, ' can be used.']),
+    ),
+  );
+  return { id: 'table3', element, update() {} };
+}
+
 export function createErrataPanel(_tools: PanelTools<ErrataParams>): DemoPanel<ErrataParams, ErrataOutputs> {
-  const cards: Card[] = [...MATRICES.slice(0, 3).map(matrixCard), term3Card(), matrixCard(MATRICES[3]!), table1Card()];
+  const cards: Card[] = [
+    ...MATRICES.slice(0, 3).map(matrixCard),
+    term3Card(),
+    matrixCard(MATRICES[3]!),
+    table1Card(),
+    closureCard(),
+    tripleCard(),
+    exampleCard(),
+    table3Card(),
+  ];
   const element = h('section', { class: 'er-panel', 'aria-label': "The paper's misprints" }, ...cards.map((c) => c.element));
   return {
     element,

@@ -1,7 +1,7 @@
 // Demo matrix-form (paper §5, eq. 10–11): w = Q v Q* = v(2q0² − 1) + 2(q⃗·v)q⃗ + 2q0(q⃗×v), the three
 // terms drawn head to tail; the 3×3 matrix of the map v ↦ w built from Q, next to the glRotated
 // matrix of eq. 1 for the same axis and angle (they agree); and its transpose, which is Q* v Q, the
-// clockwise turn.
+// turn by −θ: eq. 1's matrix for the opposite angle, R_u(−θ).
 import {
   add3,
   axisAngleMatrix,
@@ -23,7 +23,7 @@ import {
 } from '../../math/index.ts';
 import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
-import { deg, texNum, texQuat, texVec, vecWords } from '../format.ts';
+import { degKeep, texNum, texQuat, texVec, vecWords } from '../format.ts';
 import { createMatrixPanel } from './panel.ts';
 import { paperFormMatrix } from './paper-matrix.ts';
 
@@ -31,19 +31,19 @@ const params = [
   basisAxis({ default: [0, 0, 1], help: 'The axis of the turn; normalised before use.' }),
   param.angle({
     name: 'angle',
-    label: 'Angle β',
+    label: 'Turn θ',
     default: 120,
     min: -360,
     max: 360,
     step: 1,
-    help: 'The angle of the turn in degrees (β, as in glRotated and eq. 1); Q = cos(β/2) + u sin(β/2).',
+    help: 'The angle of the turn in degrees; Q = cos(θ/2) + u sin(θ/2). Eq. 1 and glRotated call the same angle β.',
   }),
   param.vector({ name: 'v', label: 'Vector v', default: [1, 0, 1], min: -2, max: 2, step: 0.05, help: 'The vector to turn.' }),
   param.toggle({
     name: 'transpose',
-    label: 'Use the transpose: Q* v Q (clockwise)',
+    label: 'Use the transpose: Q* v Q (the turn by −θ)',
     default: false,
-    help: 'Apply the transposed matrix, which is the matrix of Q* v Q: the same turn the other way.',
+    help: 'Apply the transposed matrix, which is the matrix of Q* v Q: the turn by −θ, the same turn the other way.',
   }),
 ] as const;
 
@@ -51,10 +51,10 @@ export type MatrixFormParams = ParamsOf<typeof params>;
 
 export function compute(p: MatrixFormParams) {
   const u = normalize3(p.axis);
-  const beta = degToRad(p.angle);
-  const q = fromAxisAngle(u, beta);
+  const theta = degToRad(p.angle);
+  const q = fromAxisAngle(u, theta);
   const matrix = toMatrix3(q);
-  const glMatrix = axisAngleMatrix(u, beta);
+  const glMatrix = axisAngleMatrix(u, theta);
   const transposed = transpose3(matrix);
   const applied = p.transpose ? transposed : matrix;
   // The quaternion actually sandwiching v: Q, or Q* for the transpose.
@@ -72,7 +72,7 @@ export function compute(p: MatrixFormParams) {
     w,
     unitAxis: u,
     glMatrix,
-    /** Largest entry of |M(Q) − R_u(β)|: 0 up to rounding. */
+    /** Largest entry of |M(Q) − R_u(θ)|: 0 up to rounding. */
     maxDiff: maxAbsDiff(matrix, glMatrix),
     paperMatrix: paperFormMatrix(q),
     transposed,
@@ -87,6 +87,8 @@ export function compute(p: MatrixFormParams) {
     sandwichError: maxAbsDiff(sandwich(active, p.v), w),
     /** Largest entry of |M Mᵀ − I|: the transpose is the inverse. */
     inverseError: maxAbsDiff(multiplyMat3(matrix, transposed), identity3()),
+    /** Largest entry of |Mᵀ − R_u(−θ)|: the transpose is eq. 1's matrix for the opposite angle (0 up to rounding). */
+    transposeVsOpposite: maxAbsDiff(transposed, axisAngleMatrix(u, -theta)),
   };
 }
 export type MatrixFormOutputs = ReturnType<typeof compute>;
@@ -95,7 +97,7 @@ export default defineDemo({
   id: 'matrix-form',
   title: 'The matrix form of Q v Q*',
   summary:
-    'w = v(2q0² − 1) + 2(q⃗·v)q⃗ + 2q0(q⃗×v) (eq. 11) as three arrows head to tail, the 3×3 matrix built from Q beside the glRotated matrix of eq. 1 (they agree), and the transpose as the clockwise turn.',
+    'w = v(2q0² − 1) + 2(q⃗·v)q⃗ + 2q0(q⃗×v) (eq. 11) as three arrows head to tail, the 3×3 matrix built from Q beside the glRotated matrix of eq. 1 (they agree), and the transpose as the turn by −θ, the same turn the other way.',
   paperRef: '§5, eq. 10–11',
   params,
   presets: [
@@ -110,18 +112,27 @@ export default defineDemo({
     const qName = p.transpose ? 'Q^{*}' : 'Q';
     const sign = p.transpose ? '-' : '+';
     return [
-      { label: 'Quaternion', tex: `Q = \\cos\\tfrac{\\beta}{2} + \\hat u\\sin\\tfrac{\\beta}{2} = ${texQuat(o.q)}` },
+      { label: 'Quaternion', tex: `Q = \\cos\\tfrac{\\theta}{2} + \\hat u\\sin\\tfrac{\\theta}{2} = ${texQuat(o.q)}` },
       { label: 'Term t₁', tex: `v\\,(2q_0^2 - 1) = ${texVec(o.t1)}` },
       { label: 'Term t₂', tex: `2(\\vec q\\cdot v)\\,\\vec q = ${texVec(o.t2)}` },
       { label: 'Term t₃', tex: `${sign}\\,2q_0(\\vec q\\times v) = ${texVec(o.t3)}` },
       { label: 'Their sum', tex: `w = ${qName === 'Q' ? 'Q\\,v\\,Q^{*}' : 'Q^{*}v\\,Q'} = t_1 + t_2 + t_3 = ${texVec(o.w)}` },
-      { label: 'Against eq. 1', tex: `\\max\\lvert M(Q) - R_u(\\beta)\\rvert = ${texNum(o.maxDiff, 6)}` },
+      { label: 'Against eq. 1', tex: `\\max\\lvert M(Q) - R_u(\\theta)\\rvert = ${texNum(o.maxDiff, 6)}` },
+      ...(p.transpose
+        ? [{ label: 'The transpose', tex: `\\max\\lvert M(Q)^{\\mathsf T} - R_u(-\\theta)\\rvert = ${texNum(o.transposeVsOpposite, 6)}` }]
+        : []),
     ];
   },
   describe(p, o) {
-    const how = p.transpose ? 'The transposed matrix (Q* v Q) turns' : 'The matrix of Q turns';
-    const sense = p.transpose ? ' clockwise' : '';
-    return `${how} ${vecWords(p.v)} by ${deg(p.angle)}${sense} about ${vecWords(o.unitAxis)} to ${vecWords(o.w)}, the sum of the three terms; it equals the glRotated matrix of eq. 1.`;
+    const end = `to ${vecWords(o.w)}, the sum of the three terms`;
+    if (!p.transpose) {
+      return `The matrix of Q turns ${vecWords(p.v)} by ${degKeep(p.angle)} about ${vecWords(o.unitAxis)} ${end}; it equals the glRotated matrix of eq. 1.`;
+    }
+    // Q* v Q = R_u(−θ) v: a positive θ seen counter-clockwise from the tip of û is turned back clockwise.
+    // Angles with degKeep, so that 359.96° is not written as 360° (a turn that does nothing).
+    const sense = p.angle > 0 ? ' clockwise' : ' counter-clockwise';
+    const seen = p.angle === 0 ? '' : ` (${degKeep(Math.abs(p.angle))}${sense}, seen from the tip of the axis)`;
+    return `The transposed matrix (Q* v Q) turns ${vecWords(p.v)} by ${degKeep(-p.angle)} about ${vecWords(o.unitAxis)}${seen} ${end}; it equals the glRotated matrix of eq. 1 for the opposite angle, ${degKeep(-p.angle)}.`;
   },
   loadView: () => import('./view.ts').then((m) => m.createView),
   panel: createMatrixPanel,
