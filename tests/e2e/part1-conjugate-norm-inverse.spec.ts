@@ -50,6 +50,12 @@ test.describe('conjugate-norm-inverse', () => {
     expect(await count(page, inside(plane(0.5, -Math.sqrt(3) / 2, 1)), ORANGE), 'head of q⁻¹ = q*').toBeGreaterThanOrEqual(5);
     // N(pq) = N(p) N(q) with the default p = 2 + i + 2k, N(p) = 3.
     await expect(figure.locator('.demo-readouts')).toContainText('N(pq)=3');
+    // The preset cos 30° + k sin 30° (√3/2 as the computer holds it) is unit to its 16 decimals
+    // (issue 16: it said "No: N(q) = 1"), and q⁻¹ is drawn at q*, orange, at (√3/2, −1/2).
+    await figure.getByRole('button', { name: 'A unit quaternion: cos 30° + k sin 30°' }).click();
+    await settle(page);
+    await expect(figure.locator('.demo-readouts')).toContainText('Yes, to 16 decimals: N(q) = 1 − 4 × 10⁻¹⁷');
+    expect(await count(page, inside(plane(Math.sqrt(3) / 2, -0.5, 1)), ORANGE), 'head of q⁻¹ ≈ q*').toBeGreaterThanOrEqual(5);
   });
 
   test('URL: the zero quaternion says it has no inverse, and nothing is NaN', async ({ page }) => {

@@ -66,6 +66,11 @@ test.describe('composition', () => {
     const both = q([0, 0, 1], 135);
     await expectNose(page, 'pq', both, 'PQ');
     await expectNose(page, 'qp', both, 'QP');
-    await expect(root.locator('.readout', { hasText: 'Apart by' })).toContainText('the same rotation');
+    await expect(root.locator('.readout', { hasText: 'Apart by' })).toContainText('PQ = QP: the same quaternion, so the same rotation.');
+    // Half-turns about perpendicular axes: the same rotation, but PQ = −QP (issue 16: it said "parallel").
+    await root.getByRole('button', { name: 'Half-turns about i and j' }).click();
+    await refresh(page);
+    await expect(root.locator('.readout', { hasText: 'Apart by' })).toContainText('PQ = −QP: the same rotation');
+    await expect(root.locator('.readout', { hasText: 'Apart by' })).not.toContainText('parallel');
   });
 });

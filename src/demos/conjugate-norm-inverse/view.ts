@@ -40,12 +40,16 @@ export function createView({ track }: ViewTools): DemoView<ConjugateNormInverseP
   const q = new Arrow(track, palette.input, { label: 'q', labelHalo: halo });
   const conj = new Arrow(track, palette.accent, { label: 'q*', labelHalo: halo });
   const inv = new Arrow(track, palette.output, { label: 'q⁻¹', labelHalo: halo });
+  // When q⁻¹ and q* are drawn on top of each other, one arrow with one label says which they are:
+  // equal (N(q) = 1 exactly), or only as close as the drawing can show.
+  const invSame = new Arrow(track, palette.output, { label: 'q⁻¹ = q*', labelHalo: halo });
+  const invNear = new Arrow(track, palette.output, { label: 'q⁻¹ ≈ q*', labelHalo: halo });
   const one = marker(track, palette.output, 0.05);
   const oneLabel = textLabel(track, 'q q⁻¹ = 1', palette.output, 0.17, halo);
   const zeroDot = marker(track, palette.input, 0.05);
   const zeroLabel = textLabel(track, 'q = 0: no inverse', palette.text, 0.2, halo);
   zeroLabel.position.set(0.05, 0.35, 0);
-  world.add(realAxis, upAxis, realLabel, upLabel, unit, unitLabel, normCircle, mirror, conj, q, inv, one, oneLabel, zeroDot, zeroLabel);
+  world.add(realAxis, upAxis, realLabel, upLabel, unit, unitLabel, normCircle, mirror, conj, q, inv, invSame, invNear, one, oneLabel, zeroDot, zeroLabel);
   scene.add(world);
 
   return {
@@ -68,8 +72,15 @@ export function createView({ track }: ViewTools): DemoView<ConjugateNormInverseP
       mirrorGeometry.computeBoundingSphere();
       mirror.computeLineDistances();
       // q⁻¹ = q*/N²: its scalar part along 1, its vector part along −û.
-      inv.visible = o.inverse !== null;
-      if (o.inverse) inv.set([0, 0, 0], [o.inverse[0] * k, -Math.hypot(o.inverse[1], o.inverse[2], o.inverse[3]) * k, 0.01]);
+      const invTip: [number, number, number] | null = o.inverse ? [o.inverse[0] * k, -Math.hypot(o.inverse[1], o.inverse[2], o.inverse[3]) * k, 0.01] : null;
+      // Closer than a label's height (0.2): drawn as one arrow. Exactly equal only for N(q) = 1 exactly.
+      const together = invTip !== null && Math.hypot(invTip[0] - q0 * k, invTip[1] + v * k) < 0.2;
+      const shown = !invTip ? null : !together ? inv : o.unitExact ? invSame : invNear;
+      for (const a of [inv, invSame, invNear]) {
+        a.visible = a === shown;
+        if (a === shown && invTip) a.set([0, 0, 0], invTip);
+      }
+      conj.visible = conj.visible && !together;
       one.visible = o.product !== null;
       oneLabel.visible = o.product !== null;
       one.position.set(k, 0, 0.02);

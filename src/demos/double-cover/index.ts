@@ -7,7 +7,6 @@ import {
   degToRad,
   dot3,
   fromAxisAngle,
-  identity3,
   maxAbsDiff,
   negate,
   normalize3,
@@ -20,7 +19,7 @@ import {
 } from '../../math/index.ts';
 import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
-import { deg, num, quatWords, texMatrix, texNum, texQuat, vecWords } from '../format.ts';
+import { num, texMatrix, texNum, vecWords } from '../format.ts';
 
 const params = [
   basisAxis({ default: [0, 0, 1], help: 'The axis of the turn; normalised before use.' }),
@@ -59,9 +58,51 @@ export function perpendicular(u: Vec3): Vec3 {
   return normalize3(sub3(best, scale3(u, dot3(best, u))));
 }
 
+/**
+ * q for a turn by θ degrees, with the parts that are 0 in exact arithmetic set to 0: the vector part
+ * when θ is a whole number of turns (q = ±1), the real part when θ is an odd number of half-turns
+ * (q = ±û). Elsewhere no part of q is 0 unless û's is, so nothing else is rounding residue.
+ */
+export function exactQ(u: Vec3, angle: number): Quat {
+  const q = fromAxisAngle(u, degToRad(angle));
+  if (angle % 360 === 0) return [(angle / 360) % 2 === 0 ? 1 : -1, 0, 0, 0];
+  if (Math.abs(angle % 360) === 180) return [0, q[1], q[2], q[3]];
+  return q;
+}
+
+const SUPERSCRIPT = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+
+/** |x| ≠ 0 with 2 significant digits: "1.2 × 10⁻¹³" (TeX: 1.2 \\times 10^{-13}). */
+function sci(x: number, tex: boolean): string {
+  const [m, e] = Math.abs(x).toExponential(1).split('e') as [string, string];
+  const mantissa = String(Number(m));
+  const exponent = Number(e);
+  if (tex) return `${mantissa} \\times 10^{${exponent}}`;
+  return `${mantissa} × 10${[...String(exponent)].map((c) => (c === '-' ? '⁻' : SUPERSCRIPT[Number(c)])).join('')}`;
+}
+
+/**
+ * num(n, digits), but never a whole number that n is not: more decimals (up to 12) when `digits`
+ * would round n to one (359.96 is not "360", 0.9999 turns not "1", 0.0003 not "0"), and past that
+ * the whole number and what n is off it by ("360 − 1.1 × 10⁻¹³", "8.7 × 10⁻³⁰³"). In TeX if `tex`.
+ */
+export function keep(n: number, digits: number, tex = false): string {
+  const out = (s: string): string => (tex ? s.replace('−', '-') : s);
+  if (Number.isInteger(n)) return out(num(n, digits));
+  for (let d = digits; d <= 12; d++) {
+    const s = num(n, d);
+    if (s.includes('e')) break;
+    if (!Number.isInteger(Number(s.replace('−', '-')))) return out(s);
+  }
+  const whole = Math.round(n);
+  const off = n - whole;
+  if (whole === 0) return `${off < 0 ? (tex ? '-' : '−') : ''}${sci(off, tex)}`;
+  return `${out(num(whole, 0))} ${off < 0 ? (tex ? '-' : '−') : '+'} ${sci(off, tex)}`;
+}
+
 export function compute(p: DoubleCoverParams) {
   const u = normalize3(p.axis);
-  const q = fromAxisAngle(u, degToRad(p.angle));
+  const q = exactQ(u, p.angle);
   const minusQ = negate(q);
   const used: Quat = p.negate ? minusQ : q;
   const other: Quat = p.negate ? q : minusQ;
@@ -73,7 +114,9 @@ export function compute(p: DoubleCoverParams) {
   const e2 = cross(u, e1);
   const w = rotateVector(used, e1);
   const flag = rotateVector(used, e2);
-  const back = maxAbsDiff(matrix, identity3()) < 1e-9;
+  // Back where it started exactly when R is the identity: when θ is a whole number of turns. Decided
+  // on θ as set, not on the matrix, whose rounding cannot tell 360° from 359.9999999999°.
+  const back = p.angle % 360 === 0;
   return {
     q,
     minusQ,
@@ -95,6 +138,34 @@ export function compute(p: DoubleCoverParams) {
 }
 export type DoubleCoverOutputs = ReturnType<typeof compute>;
 
+/** In parentheses when it is itself a sum: "(360 − 1.1 × 10⁻¹³)". */
+const paren = (s: string): string => (/ [+−-] /.test(s) ? `(${s})` : s);
+/** In parentheses when it is more than one number, before a degree sign: "(1.2 × 10⁻¹³)°". */
+const beforeDegree = (s: string): string => (s.includes(' ') ? `(${s})` : s);
+
+/** A part's size for a sum: keep(|x|), in parentheses when it is itself a sum. */
+function size(x: number, tex: boolean): string {
+  return paren(keep(Math.abs(x), 3, tex));
+}
+
+/** q in words, each part with keep(): "−0.9999999 + 0.0003k", never "−1" for a q that is not −1. */
+function quatKeep(q: readonly number[]): string {
+  const parts: string[] = [];
+  q.forEach((x, i) => {
+    if (x === 0) return;
+    if (parts.length === 0 && i === 0) return parts.push(keep(x, 3));
+    const s = size(x, false);
+    const body = i === 0 ? s : `${s === '1' ? '' : s.includes('×') ? `${s} ` : s}${'ijk'[i - 1]}`;
+    parts.push(parts.length === 0 ? (x < 0 ? `−${body}` : body) : `${x < 0 ? '−' : '+'} ${body}`);
+  });
+  return parts.length ? parts.join(' ') : '0';
+}
+
+/** The same in TeX, every part written: -0.9999999 + 0\\,i + 0\\,j + 0.0003\\,k. */
+function texQuatKeep(q: readonly number[]): string {
+  return [keep(q[0]!, 3, true), ...['i', 'j', 'k'].map((unit, i) => `${q[i + 1]! < 0 ? '-' : '+'} ${size(q[i + 1]!, true)}\\,${unit}`)].join(' ');
+}
+
 export default defineDemo({
   id: 'double-cover',
   title: 'Two turns of the object, one turn of q',
@@ -113,24 +184,29 @@ export default defineDemo({
     const name = p.negate ? '-q' : 'q';
     const otherName = p.negate ? 'q' : '-q';
     return [
-      { label: 'Quaternion', tex: `q = \\cos\\tfrac{\\theta}{2} + \\hat u\\sin\\tfrac{\\theta}{2} = ${texQuat(o.q)},\\ \\tfrac{\\theta}{2} = ${texNum(o.qAngle, 1)}^\\circ` },
-      { label: 'Its negative', tex: `-q = ${texQuat(o.minusQ)}` },
-      { label: 'Turns so far', tex: `\\text{object: } ${texNum(o.turns, 3)},\\quad q\\text{ on its circle: } ${texNum(o.qTurns, 3)}` },
+      { label: 'Quaternion', tex: `q = \\cos\\tfrac{\\theta}{2} + \\hat u\\sin\\tfrac{\\theta}{2} = ${texQuatKeep(o.q)},\\ \\tfrac{\\theta}{2} = ${beforeDegree(keep(o.qAngle, 1, true))}^\\circ` },
+      { label: 'Its negative', tex: `-q = ${texQuatKeep(o.minusQ)}` },
+      { label: 'Turns so far', tex: `\\text{object: } ${keep(o.turns, 3, true)},\\quad q\\text{ on its circle: } ${keep(o.qTurns, 3, true)}` },
       { label: `Matrix of ${p.negate ? '−q' : 'q'}`, tex: `R(${name}) = ${texMatrix(o.matrix, 3, 3)}` },
       { label: 'Same turn', tex: `\\max\\lvert R(${otherName}) - R(${name})\\rvert = ${texNum(o.signDifference, 6)}` },
-      { label: 'Object back?', text: o.back ? 'Yes: R is the identity, every point is where it started.' : 'No.' },
+      {
+        label: 'Object back?',
+        text: o.back ? 'Yes: R is the identity, every point is where it started.' : 'No: θ is not a whole number of turns (360° each), so R is not the identity.',
+      },
     ];
   },
   describe(p, o) {
     const name = p.negate ? '−q' : 'q';
-    const count = num(o.turns, 2);
-    const head = `Turned ${deg(p.angle)} about ${vecWords(o.unitAxis)} (${count} ${count === '1' ? 'turn' : 'turns'})`;
-    const value = quatWords(o.used);
+    const count = keep(o.turns, 2);
+    const head = `Turned ${beforeDegree(keep(p.angle, 1))}° about ${vecWords(o.unitAxis)} (${count} ${count === '1' ? 'turn' : 'turns'})`;
+    const value = quatKeep(o.used);
     let body: string;
     if (o.back && o.used[0] < 0) body = `the object is back where it started, but ${name} = ${value}`;
     else if (o.back) body = `the object is back where it started, and ${name} = ${value}`;
+    // A turn too small for a double (5 × 10⁻³²⁴°) leaves q's vector part 0 in the computer.
+    else if (o.used.slice(1).every((x) => x === 0)) body = `${name} is within double precision of ${value}, but not ${value}`;
     else body = `${name} = ${value}`;
-    const tail = p.negate ? ` q = ${quatWords(o.q)} gives the same turn.` : '';
+    const tail = p.negate ? ` q = ${quatKeep(o.q)} gives the same turn.` : '';
     return `${head}: ${body}.${tail}`;
   },
   loadView: () => import('./view.ts').then((m) => m.createView),

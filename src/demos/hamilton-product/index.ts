@@ -2,10 +2,11 @@
 // split into its scalar part p0q0 − p⃗·q⃗ and its vector part p0q⃗ + q0p⃗ + p⃗×q⃗. The two differ only in
 // the cross product, so PQ − QP = 2 p⃗×q⃗: the product is not commutative.
 import './style.css';
-import { cross, dot3, length3, multiply, scale3, sub, vectorPart } from '../../math/index.ts';
+import { dot3, length3, multiply, scale3, sub, vectorPart, type Vec3 } from '../../math/index.ts';
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
 import { quatWords, texNum, texQuat, texVec, vecWords } from '../format.ts';
+import { log10Big, numSci, overCommonScale, sciFromLog10, toNumber } from '../common/numbers.ts';
 import { createPanel } from './panel.ts';
 
 const params = [
@@ -15,13 +16,32 @@ const params = [
 
 export type HamiltonProductParams = ParamsOf<typeof params>;
 
+/**
+ * p⃗ × q⃗ worked exactly on the numbers as set, read as decimals (numbers.ts): zero exactly when p⃗
+ * and q⃗ are parallel or one is 0, with no tolerance, so (0.1, 0.3, 0) × (0.3, 0.9, 0) is 0 (the
+ * doubles leave 1.4 × 10⁻¹⁷ there) and (1, 0, 0) × (1, 10⁻¹⁰, 0) is not. Also the nearest doubles, and
+ * `scale` times 2 in words, each part from its exact value (so a part below the doubles' range, as
+ * 5 × 10⁻³²⁴ times 0.5, is not written 0).
+ */
+export function exactCross(pv: Vec3, qv: Vec3, scale = 1): { zero: boolean; value: Vec3; words: string } {
+  const { ns, scale: s } = overCommonScale([...pv, ...qv]);
+  const [a, b, c, d, e, f] = ns as [bigint, bigint, bigint, bigint, bigint, bigint];
+  const exact = [b * f - c * e, c * d - a * f, a * e - b * d].map((x) => x * BigInt(scale));
+  const value = exact.map((x) => toNumber(x, 2 * s)) as unknown as Vec3;
+  const tiny = exact.some((x, i) => x !== 0n && Math.abs(value[i]!) < 5e-4);
+  const part = (x: bigint, i: number): string =>
+    value[i] !== 0 || x === 0n ? numSci(value[i]!) : `${x < 0n ? '−' : ''}${sciFromLog10(log10Big(x) - 2 * s)}`;
+  return { zero: exact.every((x) => x === 0n), value, words: tiny ? `(${exact.map(part).join(', ')})` : vecWords(value) };
+}
+
 export function compute(p: HamiltonProductParams) {
   const pv = vectorPart(p.p);
   const qv = vectorPart(p.q);
   const pq = multiply(p.p, p.q);
   const qp = multiply(p.q, p.p);
-  const pxq = cross(pv, qv);
-  const qxp = cross(qv, pv);
+  const cross = exactCross(pv, qv);
+  const pxq = cross.value;
+  const qxp = scale3(pxq, -1);
   const dot = dot3(pv, qv);
   return {
     pv,
@@ -33,8 +53,11 @@ export function compute(p: HamiltonProductParams) {
     qxp,
     difference: sub(pq, qp),
     twoCross: scale3(pxq, 2),
-    /** PQ = QP exactly when p⃗ × q⃗ = 0 (p⃗ and q⃗ parallel, or one of them zero). */
-    commute: length3(pxq) < 1e-12,
+    /** PQ = QP exactly when p⃗ × q⃗ = 0 (p⃗ and q⃗ parallel, or one of them zero), decided exactly. */
+    commute: cross.zero,
+    /** p⃗ × q⃗ and 2 p⃗ × q⃗ in words, no non-zero part written as 0. */
+    crossWords: cross.words,
+    twoCrossWords: exactCross(pv, qv, 2).words,
   };
 }
 export type HamiltonProductOutputs = ReturnType<typeof compute>;
@@ -42,6 +65,14 @@ export type HamiltonProductOutputs = ReturnType<typeof compute>;
 /** The view's scale: the longest of p⃗, q⃗, p⃗×q⃗ is drawn 1.4 long (no more than ×2.8 for short ones). */
 export function viewScale(o: Pick<HamiltonProductOutputs, 'pv' | 'qv' | 'pxq'>): number {
   return 1.4 / Math.max(0.5, length3(o.pv), length3(o.qv), length3(o.pxq));
+}
+
+/** The "Commute?" readout. */
+export function commuteWords(o: HamiltonProductOutputs): string {
+  if (o.commute) return 'Yes: p⃗ × q⃗ = 0 (p⃗ and q⃗ are parallel, or one is zero), so PQ = QP.';
+  // A cross product too small for the 3 decimals of the readouts is written out.
+  const hidden = o.pxq.every((x) => Math.abs(x) < 5e-4);
+  return `No: p⃗ × q⃗ ${hidden ? `= ${o.crossWords} ` : ''}≠ 0, so PQ and QP differ in their vector parts.`;
 }
 
 export default defineDemo({
@@ -66,16 +97,11 @@ export default defineDemo({
       { label: 'PQ', tex: `PQ = ${texQuat(o.pq)}` },
       { label: 'QP', tex: `QP = ${texQuat(o.qp)}` },
       { label: 'PQ − QP', tex: `${texQuat(o.difference)} = 2\\,\\vec p\\times\\vec q` },
-      {
-        label: 'Commute?',
-        text: o.commute
-          ? 'Yes: p⃗ × q⃗ = 0 (p⃗ and q⃗ are parallel, or one is zero), so PQ = QP.'
-          : 'No: p⃗ × q⃗ ≠ 0, so PQ and QP differ in their vector parts.',
-      },
+      { label: 'Commute?', text: commuteWords(o) },
     ];
   },
   describe(p, o) {
-    const diff = o.commute ? 'they are equal, because p⃗ × q⃗ = 0' : `PQ − QP = 2 p⃗×q⃗ = ${vecWords(o.twoCross)}`;
+    const diff = o.commute ? 'they are equal, because p⃗ × q⃗ = 0' : `PQ − QP = 2 p⃗×q⃗ = ${o.twoCrossWords}`;
     return `PQ = ${quatWords(o.pq)} and QP = ${quatWords(o.qp)} for P = ${quatWords(p.p)}, Q = ${quatWords(p.q)}: ${diff}.`;
   },
   panel: createPanel,

@@ -83,7 +83,7 @@ export default defineDemo({
   id: 'ijk-table',
   title: 'The multiplication table of 1, i, j, k (eq. 4)',
   summary:
-    'Hamilton’s table of the four units, every cell clickable: the product drawn on the i, j, k axes as the right-hand rule (ij = k while ji = −k), with the cycle i → j → k → i that gives every sign.',
+    'Hamilton’s table of the four units, every cell clickable: the product drawn on the i, j, k axes as the right-hand rule (ij = k while ji = −k), with the cycle i → j → k → i that gives the sign of every product of two different units among i, j, k.',
   paperRef: '§2.1, eq. 4',
   params,
   presets: [

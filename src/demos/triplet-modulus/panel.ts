@@ -3,8 +3,9 @@
 // sides of the modulus law with every square written out. Plain text, so it reads exactly as shown.
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import { num } from '../format.ts';
+import { numSci } from '../common/numbers.ts';
 import { h, keyboardScrollable } from '../../ui/dom.ts';
-import { factors, polyWords, type TripletModulusOutputs, type TripletModulusParams } from './index.ts';
+import { factors, lawSides, polyWords, verdictWords, type TripletModulusOutputs, type TripletModulusParams } from './index.ts';
 import { expand, UNIT_NAMES, type Rule, type Term } from './terms.ts';
 
 /** Formula text with the units i, j, k and the letter z set in italics (as <var>). */
@@ -37,7 +38,7 @@ function sumText(values: readonly number[]): string {
 }
 
 function squares(xs: readonly number[]): string {
-  return xs.map((x) => (x < 0 ? `(${num(x)})²` : `${num(x)}²`)).join(' + ');
+  return xs.map((x) => (x < 0 || numSci(x).includes('×') ? `(${numSci(x)})²` : `${numSci(x)}²`)).join(' + ');
 }
 
 function cellText(t: Term): { raw: string | null; result: string } {
@@ -104,19 +105,21 @@ export function createPanel(_tools: PanelTools<TripletModulusParams>): DemoPanel
     braces.forEach((group, n) => first.append(n ? ' + ' : '', h('span', { class: 'tm-nb' }, ...formula(group))));
     const m1 = a.map((x) => x * x);
     const m2 = b.map((x) => x * x);
-    const lhs = num(o.lhs);
-    const rhs = num(o.rhs);
+    // The two sides with enough digits to differ when the law fails (never "3034 ≠ 3034").
+    const sides = lawSides(o);
+    const lhs = sides.lhs;
+    const rhs = sides.rhs;
     work.replaceChildren(
       first,
       line('tm-line tm-indent', `= ${polyWords(o.product)}`),
-      line('tm-line', `|z₁|² = ${squares(a)} = ${m1.map((x) => num(x)).join(' + ')} = ${num(o.mod1)}`),
-      line('tm-line', `|z₂|² = ${squares(b)} = ${m2.map((x) => num(x)).join(' + ')} = ${num(o.mod2)}`),
-      line('tm-line', `|z₁|²|z₂|² = ${num(o.mod1)} × ${num(o.mod2)} = ${lhs}`),
-      line('tm-line', `|z₁z₂|² = ${squares(o.product)} = ${o.product.map((x) => num(x * x)).join(' + ')} = ${rhs}`),
+      line('tm-line', `|z₁|² = ${squares(a)} = ${m1.map((x) => numSci(x)).join(' + ')} = ${numSci(o.mod1)}`),
+      line('tm-line', `|z₂|² = ${squares(b)} = ${m2.map((x) => numSci(x)).join(' + ')} = ${numSci(o.mod2)}`),
+      line('tm-line', `|z₁|²|z₂|² = ${numSci(o.mod1)} × ${numSci(o.mod2)} = ${lhs}`),
+      line('tm-line', `|z₁z₂|² = ${squares(o.product)} = ${o.product.map((x) => numSci(x * x)).join(' + ')} = ${rhs}`),
       h(
         'p',
         { class: `tm-verdict ${o.holds ? 'tm-verdict--holds' : 'tm-verdict--fails'}` },
-        o.holds ? `${lhs} = ${rhs}: the modulus law holds.` : `${lhs} ≠ ${rhs}: the modulus law fails.`,
+        verdictWords(o),
       ),
     );
   }

@@ -5,6 +5,7 @@ import fc from 'fast-check';
 import { Quaternion, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import demo, { compute, type CompositionParams } from '../../../src/demos/composition/index.ts';
+import { equals, sameRotation } from '../../../src/math/index.ts';
 import { defaults } from '../../../src/params/schema.ts';
 
 const base = defaults(demo.params) as CompositionParams;
@@ -73,5 +74,129 @@ describe('composition compute', () => {
     const w = compute({ ...base, frame: 'world', progress: 1.5 });
     expect(new Vector3(...w.leftSecondAxis).distanceTo(new Vector3(0, 0, 1))).toBeLessThan(1e-12);
     expect(off(toThree(w.qLeft), threeQ(base.axisP, base.angleP / 2).multiply(Q))).toBeLessThan(1e-12);
+  });
+});
+
+// Issue 16: the verdict on PQ and QP, true for every parameter. Its definition: the same quaternion
+// (PQ − QP = 0), opposite quaternions (PQ + QP = 0, the same rotation), or different rotations apart
+// by the angle of PQ (QP)*, which three.js's angleTo measures as 2 acos |PQ · QP|.
+const edgeAngle = fc.oneof(fc.constantFrom(0, 180, -180, 360, -360, 359, -359, 90, 1, 179, 181, 1e-9, 720 - 360.5), angleArb);
+const edgeAxis = fc.oneof(
+  fc.constantFrom<[number, number, number]>([1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1], [-1, -1, -1], [1, -1, 0], [0, 0, -2], [0.2, 0.2, 0.2], [1, 1, 0], [0, 1, -1], [1, 1e-7, 0]),
+  axisArb,
+);
+
+describe('composition: the verdict on PQ and QP (issue 16)', () => {
+  const at = (axisP: number[], angleP: number, axisQ: number[], angleQ: number): CompositionParams => ({ ...base, axisP, angleP, axisQ, angleQ }) as unknown as CompositionParams;
+  const apartBy = (p: CompositionParams): string => {
+    const r = demo.readouts(p, compute(p)).find((x) => x.label === 'Apart by');
+    return r && 'text' in r ? r.text : '';
+  };
+
+  it('half-turns about i and j: PQ = k, QP = −k, the same rotation but opposite quaternions (the old words said "parallel")', () => {
+    const preset = demo.presets!.find((x) => x.label === 'Half-turns about i and j')!;
+    const p = { ...base, ...preset.params } as CompositionParams;
+    const o = compute(p);
+    [0, 0, 0, 1].forEach((x, i) => expect(o.PQ[i]).toBeCloseTo(x, 12));
+    [0, 0, 0, -1].forEach((x, i) => expect(o.QP[i]).toBeCloseTo(x, 12));
+    expect(apartBy(p)).not.toContain('parallel');
+    expect(apartBy(p)).toBe(
+      'PQ = −QP: the same rotation (a quaternion and its negative turn alike), but not the same quaternion. That happens only for two half-turns about perpendicular axes, as here.',
+    );
+    expect(o.order).toBe('opposite');
+  });
+
+  it('says why two orders give the same quaternion, and how far apart different rotations are', () => {
+    expect(apartBy(at([0, 0, 1], 90, [0, 0, 1], 45))).toBe('PQ = QP: the same quaternion, so the same rotation. p⃗ × q⃗ = 0 because the axes point the same way.');
+    expect(apartBy(at([0, 0, 1], 90, [0, 0, -2], 45))).toBe('PQ = QP: the same quaternion, so the same rotation. p⃗ × q⃗ = 0 because the axes point opposite ways.');
+    expect(apartBy(at([1, 0, 0], 90, [0, 1, 0], -360))).toBe('PQ = QP: the same quaternion, so the same rotation. p⃗ × q⃗ = 0 because Q turns by −360° (Q = −1, so q⃗ = 0).');
+    expect(apartBy(at([1, 0, 0], 0, [0, 1, 0], 90))).toBe('PQ = QP: the same quaternion, so the same rotation. p⃗ × q⃗ = 0 because P turns by 0° (P = 1, so p⃗ = 0).');
+    expect(apartBy(base)).toBe('PQ and QP are different rotations: they differ by a turn of 120°.');
+    // Half-turns about axes 45° apart are not the same rotation: they differ by a half-turn.
+    expect(apartBy(at([1, 0, 0], 180, [1, 1, 0], 180))).toBe('PQ and QP are different rotations: they differ by a turn of 180°.');
+    // Nearly parallel axes: different, by a turn too small for one decimal.
+    expect(apartBy(at([1, 0, 0], 90, [1, 1e-7, 0], 90))).toBe('PQ and QP are different rotations: they differ by a turn of 1.1 × 10⁻⁵°.');
+    expect(apartBy(at([0, 0, 1], 1e-200, [1, 0, 0], 90))).toMatch(/^PQ and QP are different rotations: they differ by a turn of \d(\.\d)? × 10⁻²⁰⁰°\.$/);
+  });
+
+  it('the verdict at the edges: half-turns, whole turns (Q = −1), parallel and antiparallel axes', () => {
+    const cases: [number[], number, number[], number, string][] = [
+      [[1, 0, 0], 180, [0, 1, 0], 180, 'opposite'],
+      [[1, 0, 0], -180, [0, 1, 0], 180, 'opposite'],
+      [[1, 1, 1], 180, [1, -1, 0], -180, 'opposite'],
+      [[1, 0, 0], 180, [1, 1, 0], 180, 'different'],
+      [[1, 0, 0], 180, [1, 1, 1], 180, 'different'],
+      [[1, 0, 0], 180, [0, 1, 0], 179, 'different'],
+      [[1, 0, 0], 180, [0, 1, 0], 360, 'equal'],
+      [[1, 0, 0], 359, [0, 1, 0], 90, 'different'],
+      [[1, 0, 0], -360, [0, 1, 0], 90, 'equal'],
+      [[0, 0, 1], 180, [0, 0, -2], 180, 'equal'],
+      [[0.2, 0.2, 0.2], 30, [1, 1, 1], 200, 'equal'],
+    ];
+    for (const [axisP, angleP, axisQ, angleQ, order] of cases) expect(compute(at(axisP, angleP, axisQ, angleQ)).order, `${axisP} ${angleP} / ${axisQ} ${angleQ}`).toBe(order);
+  });
+
+  it('agrees with its definition, worked with three.js, over random parameters and the edges', () => {
+    fc.assert(
+      fc.property(edgeAxis, edgeAngle, edgeAxis, edgeAngle, (axisP, angleP, axisQ, angleQ) => {
+        const p = at(axisP, angleP, axisQ, angleQ);
+        const o = compute(p);
+        const P = threeQ(axisP, angleP);
+        const Q = threeQ(axisQ, angleQ);
+        const PQ = P.clone().multiply(Q);
+        const QP = Q.clone().multiply(P);
+        const minus = Math.max(Math.abs(PQ.x - QP.x), Math.abs(PQ.y - QP.y), Math.abs(PQ.z - QP.z), Math.abs(PQ.w - QP.w));
+        const plus = Math.max(Math.abs(PQ.x + QP.x), Math.abs(PQ.y + QP.y), Math.abs(PQ.z + QP.z), Math.abs(PQ.w + QP.w));
+        const angle = (PQ.angleTo(QP) * 180) / Math.PI;
+        const text = apartBy(p);
+        // src/math's own comparisons say the same: equals for the quaternions, sameRotation for turns.
+        if (o.order === 'equal') expect(equals(o.PQ, o.QP, 1e-12)).toBe(true);
+        if (o.order === 'opposite') expect(sameRotation(o.PQ, o.QP, 1e-12) && !equals(o.PQ, o.QP, 0.5)).toBe(true);
+        if (o.order === 'equal') {
+          expect(minus).toBeLessThan(1e-12);
+          expect(text.startsWith('PQ = QP: the same quaternion, so the same rotation.')).toBe(true);
+          // Each reason given is true: a whole turn is ±1 (no vector part); axes along one line.
+          const u = new Vector3(...axisP).normalize();
+          const v = new Vector3(...axisQ).normalize();
+          if (text.includes('P turns by')) expect(Math.hypot(P.x, P.y, P.z)).toBeLessThan(1e-12);
+          if (text.includes('Q turns by')) expect(Math.hypot(Q.x, Q.y, Q.z)).toBeLessThan(1e-12);
+          if (text.includes('the same way')) expect(u.distanceTo(v)).toBeLessThan(1e-12);
+          if (text.includes('opposite ways')) expect(u.distanceTo(v.clone().negate())).toBeLessThan(1e-12);
+          expect(text.includes('P turns by') || text.includes('Q turns by') || text.includes('the axes point')).toBe(true);
+        } else if (o.order === 'opposite') {
+          expect(plus).toBeLessThan(1e-12);
+          expect(Math.hypot(PQ.x - QP.x, PQ.y - QP.y, PQ.z - QP.z, PQ.w - QP.w)).toBeCloseTo(2, 12); // = 2|PQ|: not the same quaternion
+          expect(Math.abs(Math.abs(angleP) - 180)).toBe(0);
+          expect(Math.abs(new Vector3(...axisP).normalize().dot(new Vector3(...axisQ).normalize()))).toBeLessThan(1e-12);
+        } else {
+          // Different rotations: as far apart as three.js measures them, and said so.
+          expect(o.apartAngle).toBeCloseTo(angle, 4);
+          expect(text.startsWith('PQ and QP are different rotations')).toBe(true);
+        }
+        // Far from the boundary three.js decides alone, and the verdict agrees with it.
+        if (angle > 1e-4) expect(o.order).toBe('different');
+        if (o.order !== 'different') expect(angle).toBeLessThan(1e-4);
+        expect(o.commute).toBe(o.order !== 'different');
+        // The words never claim 0° for two different rotations.
+        if (o.order === 'different') expect(text).not.toMatch(/ 0°/);
+      }),
+      { numRuns: 1500 },
+    );
+  });
+
+  it('the summary no longer says the results differ unless the axes are parallel', () => {
+    expect(demo.summary).not.toContain('unless the axes are parallel');
+    expect(demo.summary).toBe(
+      'Two rotations P and Q applied to an aircraft in both orders, PQ beside QP, acted out step by step about the world’s axes or about the aircraft’s own. PQ = QP when the axes lie along one line or a turn is by a whole number of turns; two half-turns about perpendicular axes give PQ = −QP, the same rotation; any other two turns give different rotations.',
+    );
+  });
+
+  it('describes the nose of the two results, and never says two different places alike', () => {
+    const half = at([1, 0, 0], 180, [0, 1, 0], 180);
+    expect(demo.describe(half, compute(half))).toBe('Turning about the world’s axes, PQ is Q first, then P; QP is P first, then Q: both orders give the same result, nose along −i.');
+    const near = at([1, 0, 0], 90, [1, 1e-7, 0], 90);
+    expect(demo.describe(near, compute(near))).toBe(
+      'Turning about the world’s axes, PQ is Q first, then P; QP is P first, then Q: PQ leaves the nose along (1, 0.0000001, 0.0000001) but QP along (1, 0.0000001, −0.0000001).',
+    );
   });
 });

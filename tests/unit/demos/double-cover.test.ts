@@ -61,3 +61,55 @@ describe('double-cover', () => {
     expect(demo.describe(p, compute(p))).toBe('Turned 360° about k (1 turn): the object is back where it started, and −q = 1. q = −1 gives the same turn.');
   });
 });
+
+// Issue 16: "Object back?" and the description, true for every θ: back exactly when θ is a whole
+// number of turns, and no number written as the whole number (360°, 1 turn, q = −1) it is not.
+describe('double-cover: the verdicts (issue 16)', () => {
+  const backText = (p: DoubleCoverParams): string => {
+    const r = demo.readouts(p, compute(p)).find((x) => x.label === 'Object back?');
+    return r && 'text' in r ? r.text : '';
+  };
+
+  it('a hair short of 360° is not back (a tolerance of 10⁻⁹ on R said it was)', () => {
+    const p = { ...base, angle: 359.9999999999 };
+    expect(backText(p)).toBe('No: θ is not a whole number of turns (360° each), so R is not the identity.');
+    expect(demo.describe(p, compute(p))).toBe('Turned 359.9999999999° about k (1 − 2.8 × 10⁻¹³ turns): q = −1 + 8.7 × 10⁻¹³ k.');
+    expect(backText({ ...base, angle: 360 })).toBe('Yes: R is the identity, every point is where it started.');
+  });
+
+  it('359.96° is not written "360°, 1 turn, q = −1"', () => {
+    const p = { ...base, angle: 359.96 };
+    expect(demo.describe(p, compute(p))).toBe('Turned 359.96° about k (0.9999 turns): q = −0.9999999 + 0.0003k.');
+    const tiny = { ...base, angle: 1e-300 };
+    expect(demo.describe(tiny, compute(tiny))).toBe('Turned (1 × 10⁻³⁰⁰)° about k (2.8 × 10⁻³⁰³ turns): q = 1 + 8.7 × 10⁻³⁰³ k.');
+  });
+
+  it('agrees with its definition, R against three.js, over random θ, axes and the edges', () => {
+    const edgeAngle = fc.constantFrom(0, 180, 360, 359, 359.96, 359.9999999999, 360 - 1e-13, 540, 720, 719.99, 1e-300, 0.0001, 1);
+    const edgeAxis = fc.constantFrom<[number, number, number]>([0, 0, 1], [1, 1, 1], [-1, -1, -1], [1, 0, 0], [0, -2, 0]);
+    fc.assert(
+      fc.property(fc.oneof(edgeAxis, axis), fc.oneof(edgeAngle, real(0, 720)), fc.boolean(), (ax, angle, neg) => {
+        const p = { axis: ax, angle, negate: neg } as DoubleCoverParams;
+        const o = compute(p);
+        const m = new Matrix4().makeRotationAxis(new Vector3(...ax).normalize(), (angle * Math.PI) / 180).elements;
+        const offIdentity = Math.max(...[0, 1, 2].flatMap((r) => [0, 1, 2].map((c) => Math.abs(m[c * 4 + r]! - (r === c ? 1 : 0)))));
+        // The definition: back ⇔ θ a whole number of turns; three.js's R then is the identity.
+        expect(o.back).toBe(Number.isInteger(angle / 360) && (angle / 360) * 360 === angle);
+        if (o.back) expect(offIdentity).toBeLessThan(1e-12);
+        if (offIdentity > 1e-12) expect(o.back).toBe(false);
+        expect(backText(p).startsWith(o.back ? 'Yes' : 'No')).toBe(true);
+        const words = demo.describe(p, o);
+        expect(words.includes('the object is back where it started')).toBe(o.back);
+        // q and −q are written ±1 only when they are.
+        const name = neg ? '−q' : 'q';
+        const value = o.back ? null : new RegExp(`${name === 'q' ? '' : '−'}q = (−?1)[.]( |$)`).exec(words);
+        expect(value).toBeNull();
+        // "360°", "720°", "0°" or "1 turn" only for exactly those.
+        const shown = /^Turned (.+?)° about/.exec(words)![1]!;
+        if (/^\d+$/.test(shown)) expect(Number(shown)).toBe(angle);
+        if (/\(1 turn\)/.test(words)) expect(angle).toBe(360);
+      }),
+      { numRuns: 600 },
+    );
+  });
+});

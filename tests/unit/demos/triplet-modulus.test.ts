@@ -70,3 +70,95 @@ describe('triplet-modulus compute', () => {
     );
   });
 });
+
+// Issue 16: 3034 and 714 are squared lengths, and every verdict is true for every input.
+describe('triplet-modulus: the words and the verdict (issue 16)', () => {
+  const readout = (p: TripletModulusParams, label: string): string | undefined => {
+    const r = demo.readouts(p, compute(p)).find((x) => x.label === label);
+    return r ? ('text' in r ? r.text : r.tex) : undefined;
+  };
+
+  it('the summary calls 3034 and 714 squared lengths (it said "the length of the product")', () => {
+    expect(demo.summary).not.toMatch(/the length of the product/);
+    expect(demo.summary).toBe(
+      'Two triplets a + bi + cj multiplied with ij = ji = +1 or −1, worked term by term as in Table 1: the squared length of the product, |z₁z₂|², need not be |z₁|²|z₂|² (714 against 3034 for the paper’s example). A fourth unit k with ij = −ji = k makes them equal for every input: Euler’s four-square identity.',
+    );
+  });
+
+  it('a tiny (i + j)² fails: 4 × 10⁻¹² against 0 (a tolerance of 10⁻⁹ called it held)', () => {
+    const p = { ...base, z1: [0, 0.001, 0.001], z2: [0, 0.001, 0.001] } as TripletModulusParams;
+    const o = compute(p);
+    expect(o.holds).toBe(false);
+    expect(demo.describe(p, o)).toBe('With ij = ji = +1, (0.001i + 0.001j)(0.001i + 0.001j) = 0, and |z₁|²|z₂|² = 4 × 10⁻¹² but |z₁z₂|² = 0: the modulus law fails.');
+  });
+
+  it('a gap below what doubles can show still fails, and says by how much', () => {
+    const p = { ...base, z1: [1, 1e-10, 0], z2: [1, 0, 1e-10] } as TripletModulusParams;
+    const o = compute(p);
+    expect(o.holds).toBe(false);
+    expect(o.lhs).toBe(o.rhs); // the doubles cannot tell
+    expect(readout(p, 'Gap')).toBe('Both sides round to 1, but |z₁z₂|² − |z₁|²|z₂|² = 2 × 10⁻²⁰: the modulus law fails.');
+    expect(demo.describe(p, o)).toBe('With ij = ji = +1, (1)(1) = 1, and |z₁|²|z₂|² and |z₁z₂|² both round to 1 but differ by 2 × 10⁻²⁰: the modulus law fails.');
+    expect(readout(p, 'Modulus law')).toBe('|z_1|^2|z_2|^2 = 1 \\cdot 1 \\;\\neq\\; |z_1 z_2|^2');
+  });
+
+  it('holds exactly for complex numbers written as decimals, where the doubles disagree in the last bit', () => {
+    const p = { ...base, z1: [0.1, 0.2, 0], z2: [0.3, 0.6, 0] } as TripletModulusParams;
+    const o = compute(p);
+    expect(o.lhs).not.toBe(o.rhs);
+    expect(o.holds).toBe(true);
+    expect(readout(p, 'Modulus law')).toContain('\\;=\\;');
+  });
+
+  it('says why the law holds when it holds, instead of "What goes wrong"', () => {
+    const complex = { ...base, z1: [1, 2, 0], z2: [3, 4, 0] } as TripletModulusParams;
+    expect(readout(complex, 'What goes wrong')).toBeUndefined();
+    expect(readout(complex, 'Why it holds')).toBe('b₁c₂ + c₁b₂ = 0 and b₁c₂ − c₁b₂ = 0: no ij or ji term is left, so the rule for ij never comes into play.');
+    // (2 + i + 2j)(2 + 3i + 2j): 8 lands in the real part and −4 is lost, and the squares still agree.
+    const lucky = { ...base, z1: [2, 1, 2], z2: [2, 3, 2] } as TripletModulusParams;
+    expect(compute(lucky).holds).toBe(true);
+    expect(readout(lucky, 'Why it holds')).toBe('+(b₁c₂ + c₁b₂) = 8 lands in the real part, and b₁c₂ − c₁b₂ = −4 has no unit to go to; here the two happen to leave the squared length right.');
+    expect(readout(base, 'What goes wrong')).toBe('+(b₁c₂ + c₁b₂) = 32 lands in the real part, and b₁c₂ − c₁b₂ = −4 has no unit to go to.');
+  });
+
+  it('agrees with its definition, worked independently, over random inputs and the edges', () => {
+    // Halves up to ±10: every square and product is exact in doubles, so there the definition
+    // |z₁|²|z₂|² = |z₁z₂|² can be worked in doubles (three.js multiplies with the fourth unit).
+    const half = fc.integer({ min: -20, max: 20 }).map((x) => x / 2);
+    const edge = fc.constantFrom(0, 1, -1, 0.001, -0.001, 1e-10, 10, -10, 0.1, 0.2, 0.3, 0.6);
+    const any = fc.oneof(half, edge, fc.double({ min: -10, max: 10, noNaN: true }));
+    fc.assert(
+      fc.property(fc.tuple(any, any, any), fc.tuple(any, any, any), any, any, fc.constantFrom('1', '-1'), fc.boolean(), (z1, z2, z1k, z2k, ij, fourth) => {
+        const p = { z1, z2, z1k, z2k, ij, fourth } as TripletModulusParams;
+        const o = compute(p);
+        const a = fourth ? [...z1, z1k] : [...z1];
+        const b = fourth ? [...z2, z2k] : [...z2];
+        let product: number[];
+        if (fourth) {
+          const t = new Quaternion(a[1], a[2], a[3], a[0]).multiply(new Quaternion(b[1], b[2], b[3], b[0]));
+          product = [t.w, t.x, t.y, t.z];
+        } else {
+          const s = ij === '1' ? 1 : -1;
+          product = [a[0]! * b[0]! - a[1]! * b[1]! - a[2]! * b[2]! + s * (a[1]! * b[2]! + a[2]! * b[1]!), a[0]! * b[1]! + a[1]! * b[0]!, a[0]! * b[2]! + a[2]! * b[0]!];
+        }
+        const sq = (v: number[]): number => v.reduce((t, x) => t + x * x, 0);
+        const lhs = sq(a) * sq(b);
+        const rhs = sq(product);
+        const exactInDoubles = [...a, ...b].every((x) => Number.isInteger(x * 2));
+        if (exactInDoubles) expect(o.holds).toBe(lhs === rhs);
+        if (fourth) expect(o.holds).toBe(true);
+        // Elsewhere doubles only bound it (where their squares do not underflow).
+        const representable = Math.max(lhs, rhs) > 1e-280;
+        if (representable && Math.abs(lhs - rhs) > 1e-9 * Math.max(lhs, rhs)) expect(o.holds).toBe(false);
+        if (representable && o.holds) expect(Math.abs(lhs - rhs)).toBeLessThanOrEqual(1e-12 * Math.max(lhs, rhs));
+        // The words: "holds" exactly when it holds, and two different numbers never read alike.
+        const words = demo.describe(p, o);
+        expect(words.endsWith(o.holds ? 'the modulus law holds.' : 'the modulus law fails.')).toBe(true);
+        const m = /\|z₁\|²\|z₂\|² = (.+) but \|z₁z₂\|² = (.+): the modulus law fails\.$/.exec(words);
+        if (m) expect(m[1]).not.toBe(m[2]);
+        if (!o.holds && !m) expect(words).toMatch(/both round to .+ but differ by /);
+      }),
+      { numRuns: 800 },
+    );
+  });
+});
