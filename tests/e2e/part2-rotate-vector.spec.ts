@@ -1,5 +1,5 @@
 // rotate-vector's part-2 additions on the built site: the paper's encoding switch (the slider as the
-// paper's θ, a turn by 2θ) and the step-through of §4's algebra, driven by the real buttons.
+// paper's angle α, a turn by θ = 2α) and the step-through of §4's algebra, driven by the real buttons.
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
 import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
@@ -13,17 +13,18 @@ async function tipDrawn(page: import('@playwright/test').Page, w: Vector3): Prom
 }
 
 test.describe('rotate-vector, part 2', () => {
-  test("the paper's encoding: the slider is θ in Q = cos θ + u sin θ, and the turn is 2θ", async ({ page }) => {
+  test("the paper's encoding: the slider is α in Q = cos α + u sin α, and the turn is θ = 2α", async ({ page }) => {
     await page.goto('embed.html?demo=rotate-vector&axis=0,0,1&v=1,0,0.5');
     await waitForPane(page, KEY);
     await page.getByRole('radio', { name: /the paper's/ }).check();
-    await page.getByRole('slider', { name: 'Angle θ' }).fill('30');
+    await page.getByRole('slider', { name: "Angle θ (α in the paper's encoding)" }).fill('30');
     await settle(page);
     await expect(page.locator('.demo-summary')).toHaveText('(1, 0, 0.5) rotated 60° about k gives (0.5, 0.866, 0.5).');
     const w = new Vector3(1, 0, 0.5).applyQuaternion(new Quaternion().setFromAxisAngle(new Vector3(0, 0, 1), Math.PI / 3));
     expect(await tipDrawn(page, w), 'w after a 60° turn').toBeGreaterThanOrEqual(5);
-    // The paper's Q for θ = 30°: cos 30° + k sin 30°.
+    // The paper's Q for α = 30°: cos 30° + k sin 30°, and the turn θ = 2α = 60°.
     await expect(page.locator('.demo-readouts')).toContainText('The turn');
+    await expect(page.locator('.readout', { hasText: 'The turn' }).locator('annotation')).toHaveText('\\theta = 2\\alpha = 60^\\circ');
   });
 
   test("the step-through of the paper's example, one step at a time and all at once", async ({ page }) => {

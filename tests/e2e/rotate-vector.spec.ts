@@ -59,13 +59,13 @@ test.describe('rotate-vector', () => {
     // The old tip is no longer drawn there.
     const old = await projectInTest(page, KEY, headPoint(expectedW([1, 0, 0], 90, [0, 1, 0])));
     expect(await countOnScreen(page, old, ORANGE, 1, 45)).toBeLessThan(3);
-    await expect(figure.getByRole('textbox', { name: 'Angle θ in degrees' })).toHaveValue('150');
+    await expect(figure.getByRole('textbox', { name: "Angle θ (α in the paper's encoding) in degrees" })).toHaveValue('150');
 
     // The keyboard: one arrow press is one degree.
     await slider.focus();
     await page.keyboard.press('ArrowRight');
     await settle(page);
-    await expect(figure.getByRole('textbox', { name: 'Angle θ in degrees' })).toHaveValue('151');
+    await expect(figure.getByRole('textbox', { name: "Angle θ (α in the paper's encoding) in degrees" })).toHaveValue('151');
     await expectTipAt(page, expectedW([1, 0, 0], 151, [0, 1, 0]), 'after an arrow key');
   });
 
@@ -83,7 +83,7 @@ test.describe('rotate-vector', () => {
   test('bad input in a field shows a message and keeps the last valid value; hostile URL values are ignored with a notice', async ({ page }) => {
     await page.goto('embed.html?demo=rotate-vector');
     await waitForPane(page, KEY);
-    const field = page.getByRole('textbox', { name: 'Angle θ in degrees' });
+    const field = page.getByRole('textbox', { name: "Angle θ (α in the paper's encoding) in degrees" });
     for (const bad of ['', 'abc', 'NaN', 'Infinity', '1e400', '99999', '<b>1</b>']) {
       await field.fill(bad);
       await expect(field).toHaveAttribute('aria-invalid', 'true');

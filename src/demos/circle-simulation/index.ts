@@ -21,7 +21,7 @@ import {
 } from '../../math/index.ts';
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
-import { deg, num, texMatrix, texNum, texQuat, texVec, vecWords } from '../format.ts';
+import { degKeep, num, numKeep, texMatrix, texNum, texQuat, texVec, vecWords } from '../format.ts';
 
 /** How far the paper's OpenGL camera stands back from the origin along +z (the model-view translation). */
 export const EYE_DISTANCE = 5;
@@ -145,6 +145,17 @@ export function compute(p: CircleSimulationParams) {
 }
 export type CircleSimulationOutputs = ReturnType<typeof compute>;
 
+/**
+ * Below this distance from the axis the tracked point counts as on it (it does not move). A point
+ * on the axis comes out about 1e-16 off it from rounding; the circle's points are 1 from the centre.
+ */
+export const ON_AXIS = 1e-9;
+
+/** A radius off the axis for reading: "1", "0.00002", or "less than 0.000001" (never "0"). */
+export function radiusWords(r: number): string {
+  return r < 5e-7 ? 'less than 0.000001' : numKeep(r);
+}
+
 /** "the x axis", "the −z axis" or "(0.577, 0.577, 0.577)". */
 export function axisWords(u: Vec3): string {
   const words = vecWords(u);
@@ -186,14 +197,17 @@ export default defineDemo({
         label: "The paper's screen",
         tex: `(x, y) = (${texNum(x)},\\ ${texNum(y)}),\\quad \\text{depth } z = ${texNum(z)}\\ \\text{not shown}`,
       },
-      { label: 'Whole path', tex: `\\text{circle: radius } ${texNum(o.orbitRadius)},\\ \\text{centre } ${texVec(o.orbitCentre)}` },
+      o.orbitRadius < ON_AXIS
+        ? { label: 'Whole path', tex: `\\text{a point: it lies on the axis and does not move}` }
+        : { label: 'Whole path', tex: `\\text{circle: radius } ${radiusWords(o.orbitRadius).replace('less than', '<')},\\ \\text{centre } ${texVec(o.orbitCentre)}` },
     ];
   },
   describe(p, o) {
-    const start = `The point ${vecWords(o.v)} of the circle, turned ${deg(p.angle)} about ${axisWords(o.unitAxis)}, is at ${vecWords(o.w)}.`;
+    const start = `The point ${vecWords(o.v)} of the circle, turned ${degKeep(p.angle)} about ${axisWords(o.unitAxis)}, is at ${vecWords(o.w)}.`;
     if (p.view === 'paper')
       return `${start} Seen down the z axis, as in the paper, it is drawn at (${num(o.w[0])}, ${num(o.w[1])}) and its depth z = ${num(o.w[2])} cannot be seen.`;
-    return `${start} In 3D its path is a full circle of radius ${num(o.orbitRadius)} about the axis.`;
+    if (o.orbitRadius < ON_AXIS) return `${start} It lies on the axis, so the turn does not move it.`;
+    return `${start} In 3D its path is a full circle of radius ${radiusWords(o.orbitRadius)} about the axis.`;
   },
   loadView: () => import('./view.ts').then((m) => m.createView),
 });

@@ -43,7 +43,7 @@ const params = [
     max: 360,
     step: 1,
     playSeconds: 12,
-    help: 'How far every colour turns about the axis, counter-clockwise seen from the tip of the axis.',
+    help: 'The angle θ of the turn the code asks for. With RGB order and M every colour turns by θ, counter-clockwise seen from the tip of the axis; the BGR order and the transposed matrix Mᵀ each turn it the other way.',
   }),
   param.choice({
     name: 'image',
@@ -105,9 +105,17 @@ export function colourName(c: Vec3): string | null {
   return null;
 }
 
-/** "(1, 0, 0), red" / "(−1, 0, 0), outside the cube: clipped to black". */
+/**
+ * Decimals for a colour's components: 2, or 3 when it left the cube, so that the numbers show it
+ * (a component out by more than CLIP_EPSILON = 0.00196 reads as 1.002 or −0.002, not 1 or 0).
+ */
+function colourDigits(c: Vec3): number {
+  return isClipped(c) ? 3 : 2;
+}
+
+/** "(1, 0, 0), red" / "(−1, 0, 0), outside the cube, which clips to black". */
 export function colourWords(c: Vec3): string {
-  const tuple = `(${c.map((x) => num(x, 2)).join(', ')})`;
+  const tuple = `(${c.map((x) => num(x, colourDigits(c))).join(', ')})`;
   if (isClipped(c)) {
     const shown = clip01(c);
     const name = colourName(shown);
@@ -129,6 +137,22 @@ export function axisName(u: Vec3): string {
   return `(${u.map((x) => num(x)).join(', ')})`;
 }
 
+/** "No pixel leaves the cube", "All the pixels leave the cube", "12.5% of the pixels leave the cube". */
+function clippedSentence(count: number, total: number): string {
+  const w = clippedWords(count, total);
+  if (w === 'none') return 'No pixel leaves the cube';
+  if (w === 'all') return 'All the pixels leave the cube';
+  return `${w.charAt(0).toUpperCase()}${w.slice(1)} of the pixels leave the cube`;
+}
+
+/** "no pixel is clipped", "all its pixels are clipped", "12.5% of its pixels are clipped". */
+function clippedPart(count: number, total: number): string {
+  const w = clippedWords(count, total);
+  if (w === 'none') return 'no pixel is clipped';
+  if (w === 'all') return 'all its pixels are clipped';
+  return `${w} of its pixels are clipped`;
+}
+
 const IMAGE_WORDS: Record<ColorRotationParams['image'], string> = {
   blue: 'The flat blue image',
   wheel: 'The colour wheel',
@@ -139,6 +163,16 @@ const IMAGE_WORDS: Record<ColorRotationParams['image'], string> = {
 function orderWords(order: ChannelOrder, direction: Direction): string {
   const o = order === 'bgr' ? 'BGR order' : 'RGB order';
   return `${o}, ${direction === 'cw' ? 'transposed matrix (Q* v Q)' : 'Q v Q*'}`;
+}
+
+/** How many of the image's pixels are clipped, for reading: "none", "all", "12.5%", "less than 0.1%", "more than 99.9%". */
+export function clippedWords(count: number, total: number): string {
+  if (count === 0) return 'none';
+  if (count === total) return 'all';
+  const pct = num((100 * count) / total, 1);
+  if (pct === '0') return 'less than 0.1%';
+  if (pct === '100') return 'more than 99.9%';
+  return `${pct}%`;
 }
 
 /** The 3×3 matrix that swaps the first and third components (a mirror: determinant −1). */
@@ -167,6 +201,9 @@ export function compute(p: ColorRotationParams) {
     centreShown: centreTurned ? clip01(centreTurned) : null,
     /** Share of the image's pixels that leave the cube (CPU path), or null for the reader's file. */
     clippedShare: cpu && img ? cpu.clipped / (img.width * img.height) : null,
+    /** How many pixels leave the cube, and of how many (null for the reader's file). */
+    clippedCount: cpu ? cpu.clipped : null,
+    pixelCount: img ? img.width * img.height : null,
     redTo: turnColour(turn, [1, 0, 0]),
     greenTo: turnColour(turn, [0, 1, 0]),
     blueTo: turnColour(turn, [0, 0, 1]),
@@ -199,7 +236,10 @@ export default defineDemo({
           ? `\\hat u = ${texVec(o.unitAxis)}_{rgb} = ${texVec(o.storedAxis)}_{bgr}`
           : `\\hat u = ${texVec(o.unitAxis)}_{rgb}`,
       },
-      { label: 'Quaternion', tex: `Q = \\cos\\tfrac{\\theta}{2} + \\hat u\\sin\\tfrac{\\theta}{2} = ${texQuat(o.q)}` },
+      {
+        label: bgr ? 'Quaternion, on (b, g, r)' : 'Quaternion',
+        tex: `Q = \\cos\\tfrac{\\theta}{2} + \\hat u${bgr ? '_{bgr}' : ''}\\sin\\tfrac{\\theta}{2} = ${texQuat(o.q)}`,
+      },
       {
         label: bgr ? 'Matrix, on (b, g, r)' : 'Matrix, on (r, g, b)',
         tex: `${mName} = ${texMatrix(o.matrix, 3, 3)}`,
@@ -217,22 +257,24 @@ export default defineDemo({
     if (o.centre && o.centreTurned && o.centreShown) {
       lines.push({
         label: 'Centre pixel',
-        tex: `c = ${texVec(o.centre, 2)} \\mapsto ${texVec(o.centreTurned, 2)}${isClipped(o.centreTurned) ? ` \\to ${texVec(o.centreShown, 2)}\\ \\text{clipped}` : ''}`,
+        tex: `c = ${texVec(o.centre, 2)} \\mapsto ${texVec(o.centreTurned, colourDigits(o.centreTurned))}${isClipped(o.centreTurned) ? ` \\to ${texVec(o.centreShown, 2)}\\ \\text{clipped}` : ''}`,
       });
     }
     lines.push({
       label: 'Clipped pixels',
       text:
-        o.clippedShare === null
-          ? 'Your file: turn on “Mark clipped pixels” to see them.'
-          : `${num(o.clippedShare * 100, 1)}% of the pixels leave the cube (counted on the CPU with rotateVectors).`,
+        o.clippedCount === null || o.pixelCount === null
+          ? p.clip
+            ? 'Your file: the striped pixels are the clipped ones.'
+            : 'Your file: turn on “Mark clipped pixels” to see them.'
+          : `${clippedSentence(o.clippedCount, o.pixelCount)} (counted on the CPU with rotateVectors).`,
     });
     return lines;
   },
   describe(p, o) {
     const how = `${deg(p.angle)} about ${axisName(o.unitAxis)} (${orderWords(p.order, p.direction)})`;
     if (p.image === 'blue' && o.centreTurned) return `Flat blue (0, 0, 1), turned ${how}, becomes ${colourWords(o.centreTurned)}.`;
-    const share = o.clippedShare === null ? '' : `; ${num(o.clippedShare * 100, 1)}% of its pixels are clipped`;
+    const share = o.clippedCount === null || o.pixelCount === null ? '' : `; ${clippedPart(o.clippedCount, o.pixelCount)}`;
     return `${IMAGE_WORDS[p.image]}, turned ${how}: red becomes ${colourWords(o.redTo)}, green becomes ${colourWords(o.greenTo)}, blue becomes ${colourWords(o.blueTo)}${share}.`;
   },
   loadView: () => import('./view.ts').then((m) => m.createView),

@@ -6,23 +6,32 @@
 // the same orientation as one quaternion, turned by small rotations about the world axes, which
 // works in every orientation. The turn buttons write the new Euler angles back (toEuler), so the
 // whole state stays in the params and therefore in the link.
-import {
-  cross,
-  degToRad,
-  dot3,
-  fromAxisAngle,
-  fromEuler,
-  gimbalLock,
-  multiply,
-  normalize3,
-  rotateVector,
-  type EulerOrder,
-  type Vec3,
-} from '../../math/index.ts';
+import { cross, dot3, normalize3, radToDeg, rotateVector, type EulerOrder, type Vec3 } from '../../math/index.ts';
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
-import { deg, num, texNum, texQuat, vecWords } from '../format.ts';
+import { degKeep, numKeep, texNum, texQuat, vecWords } from '../format.ts';
+import { lockState, quatOf, ringAxes } from './angles.ts';
 import { createPanel } from './panel.ts';
+
+export {
+  angleChange,
+  axisOf,
+  LOCK_TOL,
+  lockSense,
+  lockState,
+  NEAR_LOCK,
+  quatOf,
+  ringAxes,
+  TURN_STEP,
+  turnedAngles,
+  turnJump,
+  WORLD_AXES,
+  type EulerAngles,
+  type EulerState,
+  type LockState,
+  type TurnJump,
+  type WorldAxisName,
+} from './angles.ts';
 
 export const ORDERS = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'] as const satisfies readonly EulerOrder[];
 
@@ -65,16 +74,6 @@ const params = [
 
 export type GimbalLockParams = ParamsOf<typeof params>;
 
-/** Closeness |sin θ| from which the indicator says "near lock" (θ within about 10° of ±90°). */
-export const NEAR_LOCK = Math.cos(degToRad(10));
-
-const UNIT: Readonly<Record<string, Vec3>> = { X: [1, 0, 0], Y: [0, 1, 0], Z: [0, 0, 1] };
-
-/** The world axis named by a letter of the order. */
-export function axisOf(letter: string): Vec3 {
-  return UNIT[letter]!;
-}
-
 /** "x", "−z" or "(0.5, 0.866, 0)": the words for a direction, with x, y, z for the basis. */
 export function dirWords(v: Vec3): string {
   const w = vecWords(v);
@@ -83,20 +82,19 @@ export function dirWords(v: Vec3): string {
 
 export function compute(p: GimbalLockParams) {
   const order = p.order as EulerOrder;
-  const [a1, a2, a3] = [axisOf(order[0]!), axisOf(order[1]!), axisOf(order[2]!)];
-  const q = fromEuler([degToRad(p.yaw), degToRad(p.pitch), degToRad(p.roll)], order);
-  const { locked, closeness } = gimbalLock(q, order);
-  const qOuter = fromAxisAngle(a1, degToRad(p.yaw));
-  const qOuterMiddle = multiply(qOuter, fromAxisAngle(a2, degToRad(p.pitch)));
+  const q = quatOf({ yaw: p.yaw, pitch: p.pitch, roll: p.roll, order });
+  const { state, closeness } = lockState(q, order);
+  const locked = state === 'locked';
   // The axes the three rings turn about now, in world coordinates.
-  const axisOuter = a1;
-  const axisMiddle = rotateVector(qOuter, a2);
-  const axisInner = rotateVector(qOuterMiddle, a3);
+  const { outer: axisOuter, middle: axisMiddle, inner: axisInner } = ringAxes(order, p.yaw, p.pitch);
   // The direction no ring turns about at the lock (perpendicular to the outer and middle axes),
-  // and how much of a turn about it the inner ring still gives (|cos θ|: 0 at the lock).
+  // and how much of a turn about it the inner ring still gives (|cos θ|: 0 at the lock). Yaw and
+  // pitch never turn about it (their axes are perpendicular to it): only roll does, by `reach`
+  // degrees about it for each degree of roll.
   const lostAxis = normalize3(cross(axisOuter, axisMiddle));
   const reach = Math.abs(dot3(axisInner, lostAxis));
-  const state = locked ? 'locked' : closeness >= NEAR_LOCK ? 'near' : 'free';
+  // How far the middle angle θ is from ±90°, in degrees: 90° − |θ|.
+  const fromLock = radToDeg(Math.acos(Math.min(1, closeness)));
   // At the lock, roll turns the same way as yaw (+1) or the opposite way (−1).
   const sense = Math.sign(dot3(axisInner, axisOuter));
   return {
@@ -109,20 +107,22 @@ export function compute(p: GimbalLockParams) {
     axisInner,
     lostAxis,
     reach,
+    fromLock,
     sense,
     nose: rotateVector(q, [1, 0, 0]),
   };
 }
 export type GimbalLockOutputs = ReturnType<typeof compute>;
 
-function lockWords(p: GimbalLockParams, o: GimbalLockOutputs): string {
+function lockWords(o: GimbalLockOutputs): string {
   if (o.state === 'locked') {
     const how = o.sense < 0 ? 'in opposite senses' : 'in the same sense';
     return `gimbal lock: yaw and roll now both turn the aircraft about ${dirWords(o.axisOuter)} (${how}), and no slider turns it about ${dirWords(o.lostAxis)}`;
   }
-  if (o.state === 'near') return `close to gimbal lock (|sin θ| = ${num(o.closeness)}): a turn about ${dirWords(o.lostAxis)} needs large, fast swings of yaw and roll`;
-  void p;
-  return `far from gimbal lock (|sin θ| = ${num(o.closeness)})`;
+  const d = `${numKeep(o.fromLock, 1)}°`;
+  const sin = `(|sin θ| = ${numKeep(o.closeness)})`;
+  if (o.state === 'near') return `close to gimbal lock, ${d} from it ${sin}: a turn about ${dirWords(o.lostAxis)} needs large, fast swings of yaw and roll`;
+  return `${d} from gimbal lock ${sin}`;
 }
 
 export default defineDemo({
@@ -157,12 +157,12 @@ export default defineDemo({
         text:
           o.state === 'locked'
             ? `Locked: |sin θ| = 1. The inner axis lies along the outer axis.`
-            : `${o.state === 'near' ? 'Near' : 'Free'}: |sin θ| = ${num(o.closeness)}; a turn about ${dirWords(o.lostAxis)} reaches ${num(o.reach)} of its speed.`,
+            : `${o.state === 'near' ? 'Near' : 'Free'}: |sin θ| = ${numKeep(o.closeness)}; only roll turns the aircraft about ${dirWords(o.lostAxis)}, by ${numKeep(o.reach)}° for each degree of roll.`,
       },
     ];
   },
   describe(p, o) {
-    return `Yaw ${deg(p.yaw)}, pitch ${deg(p.pitch)}, roll ${deg(p.roll)} in order ${p.order}: the nose points along ${dirWords(o.nose)}; ${lockWords(p, o)}.`;
+    return `Yaw ${degKeep(p.yaw)}, pitch ${degKeep(p.pitch)}, roll ${degKeep(p.roll)} in order ${p.order}: the nose points along ${dirWords(o.nose)}; ${lockWords(o)}.`;
   },
   panel: createPanel,
   loadView: () => import('./view.ts').then((m) => m.createView),

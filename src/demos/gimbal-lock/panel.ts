@@ -1,43 +1,39 @@
-// The gimbal-lock panel: the live lock indicator (from gimbalLock's { locked, closeness }) and the
+// The gimbal-lock panel: the live lock indicator (from the lock verdict of angles.ts) and the
 // buttons that turn the quaternion about a world axis. A turn is q ← q_axis(±step) · q (a world
 // axis multiplies from the left); the new Euler angles come from toEuler and go back into the
-// params, so the link keeps the state and both panes always show the same orientation.
-import { composeNormalized, degToRad, fromAxisAngle, radToDeg, toEuler, type EulerOrder, type Quat, type Vec3 } from '../../math/index.ts';
+// params, so the link keeps the state and both panes always show the same orientation. The note
+// under the buttons says how far each angle moved (turnJump, in angles.ts).
+import type { EulerOrder } from '../../math/index.ts';
 import { h } from '../../ui/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
-import { num } from '../format.ts';
+import { num, numKeep } from '../format.ts';
+import { lockSense, TURN_STEP, turnJump, type EulerAngles, type TurnJump, type WorldAxisName } from './angles.ts';
 import type { GimbalLockOutputs, GimbalLockParams } from './index.ts';
 import './style.css';
 
-export const TURN_STEP = 10;
+export { TURN_STEP, turnedAngles } from './angles.ts';
 
-const WORLD: readonly { name: string; axis: Vec3 }[] = [
-  { name: 'x', axis: [1, 0, 0] },
-  { name: 'y', axis: [0, 1, 0] },
-  { name: 'z', axis: [0, 0, 1] },
-];
+const WORLD: readonly WorldAxisName[] = ['x', 'y', 'z'];
 
-/** Keeps an angle in the slider's range and short in the link (four decimals of a degree). */
-function tidy(d: number, limit: number): number {
-  const r = Math.round(d * 1e4) / 1e4;
-  return Math.max(-limit, Math.min(limit, Object.is(r, -0) ? 0 : r));
-}
-
-/** The Euler angles (degrees) after turning q by `step` degrees about a world axis. */
-export function turnedAngles(q: Quat, order: EulerOrder, axis: Vec3, step: number): { yaw: number; pitch: number; roll: number } {
-  const turned = composeNormalized(fromAxisAngle(axis, degToRad(step)), q);
-  const [a, b, c] = toEuler(turned, order);
-  return { yaw: tidy(radToDeg(a), 180), pitch: tidy(radToDeg(b), 90), roll: tidy(radToDeg(c), 180) };
-}
-
+/** "+7.3°", "−29.6°" or "0°", the sign read off the rounded number. */
 function signed(d: number): string {
   const s = num(d, 1);
-  return d > 0.05 ? `+${s}°` : `${s}°`;
+  return s === '0' || s.startsWith('−') ? `${s}°` : `+${s}°`;
+}
+
+/** The note under the buttons after the turn `step` about `axis` from `before` (which `t` turned into `t.after`). */
+export function turnNote(before: GimbalLockParams, axis: WorldAxisName, step: number, t: TurnJump): string {
+  const change = (j: EulerAngles): string => `yaw ${signed(j.yaw)}, pitch ${signed(j.pitch)}, roll ${signed(j.roll)}`;
+  const turned = `Turned ${signed(step)} about ${axis}.`;
+  if (t.state !== 'locked') return `${turned} The Euler angles had to change by ${change(t.jump)}.`;
+  // At the lock the new angles are one choice of many: only yaw + roll (or yaw − roll) is fixed.
+  const fixed = lockSense(before.order as EulerOrder, t.after.yaw, t.after.pitch) < 0 ? 'yaw − roll' : 'yaw + roll';
+  return `${turned} The new orientation is at the gimbal lock, where only ${fixed} is fixed (the demo set roll to ${num(t.after.roll, 1)}°): the Euler angles changed by ${change(t.jump)}.`;
 }
 
 export function createPanel(tools: PanelTools<GimbalLockParams>): DemoPanel<GimbalLockParams, GimbalLockOutputs> {
-  let current: { q: Quat; order: EulerOrder; params: GimbalLockParams } | null = null;
-  let pending: { yaw: number; pitch: number; roll: number } | null = null;
+  let current: { order: EulerOrder; params: GimbalLockParams } | null = null;
+  let pending: EulerAngles | null = null;
 
   const badge = h('span', { class: 'gl-badge' });
   const meter = h('meter', { class: 'gl-meter', min: 0, max: 1, low: 0.9, high: 0.985, optimum: 0 });
@@ -63,25 +59,23 @@ export function createPanel(tools: PanelTools<GimbalLockParams>): DemoPanel<Gimb
         {
           type: 'button',
           class: 'chip gl-turn',
-          'data-axis': w.name,
+          'data-axis': w,
           'data-step': step,
-          'aria-label': `${step > 0 ? '+' : '−'}${Math.abs(step)}° about ${w.name}: turn the quaternion ${step > 0 ? 'counter-clockwise' : 'clockwise'} about the world ${w.name} axis`,
+          'aria-label': `${step > 0 ? '+' : '−'}${Math.abs(step)}° about ${w}: turn the quaternion ${step > 0 ? 'counter-clockwise' : 'clockwise'} about the world ${w} axis`,
         },
-        `${step > 0 ? '+' : '−'}${Math.abs(step)}° about ${w.name}`,
+        `${step > 0 ? '+' : '−'}${Math.abs(step)}° about ${w}`,
       );
       b.addEventListener('click', () => {
         if (!current) return;
-        const next = turnedAngles(current.q, current.order, w.axis, step);
         const before = current.params;
-        pending = next;
-        last.textContent =
-          `Turned ${signed(step)} about ${w.name}. The Euler angles had to change by yaw ${signed(next.yaw - before.yaw)}, ` +
-          `pitch ${signed(next.pitch - before.pitch)}, roll ${signed(next.roll - before.roll)}.`;
-        tools.set(next);
+        const t = turnJump({ yaw: before.yaw, pitch: before.pitch, roll: before.roll, order: current.order }, w, step);
+        pending = t.after;
+        last.textContent = turnNote(before, w, step, t);
+        tools.set({ ...t.after });
       });
       return h('td', {}, b);
     });
-    body.append(h('tr', {}, h('th', { scope: 'row' }, w.name), ...cells));
+    body.append(h('tr', {}, h('th', { scope: 'row' }, w), ...cells));
   }
   table.append(body);
   const turns = h(
@@ -97,7 +91,7 @@ export function createPanel(tools: PanelTools<GimbalLockParams>): DemoPanel<Gimb
   return {
     element,
     update(p, o) {
-      current = { q: o.q, order: p.order as EulerOrder, params: { ...p } };
+      current = { order: p.order as EulerOrder, params: { ...p } };
       // The note about the last turn stays while the angles are the ones that turn produced.
       if (pending && !(pending.yaw === p.yaw && pending.pitch === p.pitch && pending.roll === p.roll)) {
         last.textContent = '';
@@ -106,13 +100,13 @@ export function createPanel(tools: PanelTools<GimbalLockParams>): DemoPanel<Gimb
       indicator.dataset.state = o.state;
       badge.textContent = o.state === 'locked' ? 'Gimbal lock' : o.state === 'near' ? 'Near lock' : 'Free';
       meter.value = o.closeness;
-      meterLabel.textContent = `|sin θ| = ${num(o.closeness)}`;
+      meterLabel.textContent = `|sin θ| = ${numKeep(o.closeness)}`;
       const l1 = p.order[0]!.toLowerCase();
       explain.textContent =
         o.state === 'locked'
           ? `The inner ring's axis lies along the outer ring's axis (${l1}). Yaw and roll now give the same turn${o.sense < 0 ? ' (in opposite senses)' : ''}; no slider turns the aircraft about the third direction. The quaternion buttons still turn it about any world axis.`
           : o.state === 'near'
-            ? `The inner ring's axis is within ${num(Math.acos(Math.min(1, o.closeness)) * (180 / Math.PI), 1)}° of the outer ring's axis. Turning about the third direction takes big swings of yaw and roll.`
+            ? `The inner ring's axis is ${numKeep(o.fromLock, 1)}° from the line of the outer ring's axis. Turning about the third direction takes big swings of yaw and roll.`
             : 'The three rings turn about three independent axes: any small turn of the aircraft is a small change of the three angles.';
     },
   };

@@ -8,7 +8,7 @@
 import { degToRad, fromAxisAngle, length3, negate, normalize3, type Quat, type Vec3 } from '../../math/index.ts';
 import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
-import { deg, num, texNum, texQuat, texVec, vecWords } from '../format.ts';
+import { deg, degKeep, numKeep, texNum, texQuat, texVec, vecWords } from '../format.ts';
 import './style.css';
 
 const params = [
@@ -35,6 +35,16 @@ export function stereographic(q: Quat): Vec3 | null {
   const d = 1 + q[0];
   if (d <= 1e-12) return null;
   return [q[1] / d, q[2] / d, q[3] / d];
+}
+
+/**
+ * How far from the centre the rotation by `angleDeg` degrees (about any axis; `axis` only picks the
+ * direction) lands: |p| = |tan(θ/4)|, computed as compute() does (stereographic of the quaternion),
+ * or null for q = −1 (360°). At 359° it is tan(89.75°) = 229.18.
+ */
+export function projectedDistance(angleDeg: number, axis: Vec3 = [0, 0, 1]): number | null {
+  const image = stereographic(fromAxisAngle(axis, degToRad(angleDeg)));
+  return image === null ? null : length3(image);
 }
 
 export function compute(p: HypersphereParams) {
@@ -106,8 +116,12 @@ export default defineDemo({
     if (o.image === null) {
       return `At ${deg(p.angle)} about ${vecWords(o.unitAxis)}, q = −1, which the projection from −1 sends to infinity: the point has left the picture, and comes back from the opposite side as θ grows past 360°.`;
     }
-    const where = o.distance! < 1e-9 ? 'at the centre (q = 1)' : `at ${vecWords(o.image, 3)}, ${num(o.distance!, 3)} from the centre`;
-    return `At ${deg(p.angle)} about ${vecWords(o.unitAxis)}, q = ${num(o.q[0])} + … projects ${where}.`;
+    const at = `At ${degKeep(p.angle)} about ${vecWords(o.unitAxis)}`;
+    if (o.distance! < 1e-9) return `${at}, q = 1, which projects to the centre.`;
+    // q = cos(θ/2) + û sin(θ/2), each number with the digits it needs not to read as −1, 0 or 1.
+    const [s, c] = o.circlePoint;
+    const q = `${numKeep(c)} ${s < 0 ? '−' : '+'} ${numKeep(Math.abs(s))} û`;
+    return `${at}, q = ${q} projects at ${vecWords(o.image, 3)}, ${numKeep(o.distance!, 3)} from the centre.`;
   },
   loadView: () => import('./view.ts').then((m) => m.createView),
 });

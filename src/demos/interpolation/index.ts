@@ -4,7 +4,8 @@
 // great circle of the unit quaternions at constant speed (Shoemake 1985). The nose of the aircraft
 // (the point (1, 0, 0) of its body) traces each path on the unit sphere; the angular speed of
 // each against t is plotted. slerp and nlerp take the shorter way: when A·B < 0 they use −B, which
-// is the same rotation as B.
+// is the same rotation as B. At A·B = 0 (to six decimals) both ways are half-turns, and the words
+// say so.
 import {
   degToRad,
   dot,
@@ -22,7 +23,7 @@ import {
 } from '../../math/index.ts';
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
-import { deg, num, texNum, texQuat, vecWords } from '../format.ts';
+import { deg, num, numKeep, texNum, texQuat, vecWords } from '../format.ts';
 import { createPanel } from './panel.ts';
 
 export const METHODS = ['euler', 'nlerp', 'slerp'] as const;
@@ -95,6 +96,14 @@ function longWay(a: Quat, b: Quat, t: number): Quat | null {
 
 const NOSE: Vec3 = [1, 0, 0];
 
+/**
+ * |A·B| below which the two ways from A to B are called equally long. A·B = cos Ω, and the turns
+ * the two ways are 2Ω and 360° − 2Ω: below 5e-7 (A·B is 0 to the six decimals the words can show)
+ * they differ by less than 0.00012°, both 180° to a thousandth of a degree. Rounding alone gives
+ * A·B of about 1e-16 for a true tie (a half-turn from 1, say).
+ */
+export const TIE = 5e-7;
+
 export function compute(p: InterpolationParams) {
   const qA = fromAxisAngle(p.axisA, degToRad(p.angleA));
   const qB = fromAxisAngle(p.axisB, degToRad(p.angleB));
@@ -129,7 +138,9 @@ export function compute(p: InterpolationParams) {
     noses[m] = rotateVector(at[m](p.t), NOSE);
   }
   const longPath: number[] = [];
-  if (flipped) {
+  // The long way round, drawn when it is longer (not at a tie) and is one path (not for A = −B,
+  // the same orientation, where every great circle through A reaches −A).
+  if (dotAB < -TIE) {
     for (let i = 0; i < PATH_POINTS; i++) {
       const q = longWay(qA, qB, i / (PATH_POINTS - 1));
       if (!q) break;
@@ -168,6 +179,8 @@ export function compute(p: InterpolationParams) {
     shortAngle,
     /** The angle the long way round would sweep (360° − the short one). */
     longAngle: 360 - shortAngle,
+    /** 'tie': both ways are 180° (|A·B| < TIE); 'flip': A·B < 0, −B is on the shorter arc; 'keep': B is. */
+    arc: Math.abs(dotAB) < TIE ? ('tie' as const) : flipped ? ('flip' as const) : ('keep' as const),
   };
 }
 export type InterpolationOutputs = ReturnType<typeof compute>;
@@ -182,6 +195,24 @@ export function noseOf(o: InterpolationOutputs, m: Method): Vec3 {
   return m === 'euler' ? o.noseEuler : m === 'nlerp' ? o.noseNlerp : o.noseSlerp;
 }
 
+/** Two angles in degrees, with as many decimals as it takes to tell them apart (at least one). */
+function twoAngles(a: number, b: number): [string, string] {
+  let d = 1;
+  while (d < 6 && num(a, d) === num(b, d)) d++;
+  return [numKeep(a, d), numKeep(b, d)];
+}
+
+/** The sentence under the plot: which way slerp and nlerp go, and how far they turn. */
+export function arcNote(o: InterpolationOutputs): string {
+  if (o.arc === 'tie') {
+    return `A·B = 0 to six decimals: the two ways from A to B are both 180° to a thousandth of a degree; slerp and nlerp go to ${o.flipped ? '−B, the same orientation as B' : 'B'}.`;
+  }
+  const [short, long] = twoAngles(o.shortAngle, o.longAngle);
+  if (o.arc === 'keep') return `A·B = ${numKeep(o.dotAB)} > 0: B is already on the shorter arc; slerp turns ${short}°.`;
+  const dashed = o.pathLong.length > 0 ? ' (the long way is the dashed path)' : '';
+  return `A·B = ${numKeep(o.dotAB)} < 0, so slerp and nlerp go to −B, the same orientation as B: they turn ${short}° instead of ${long}°${dashed}.`;
+}
+
 function texEuler(e: readonly number[]): string {
   return `(${e.map((x) => `${texNum(x, 1)}^\\circ`).join(',\\ ')})`;
 }
@@ -190,7 +221,7 @@ export default defineDemo({
   id: 'interpolation',
   title: 'From A to B: Euler angles, nlerp and slerp',
   summary:
-    'Two orientations A and B and three ways between them: interpolated Euler angles, nlerp and slerp. The nose of the aircraft traces each path on the unit sphere, and a plot shows the angular speed of each against t: only slerp’s is flat.',
+    'Two orientations A and B and three ways between them: interpolated Euler angles, nlerp and slerp. The nose of the aircraft traces each path on the unit sphere, and a plot shows the angular speed of each against t: slerp’s is always flat.',
   paperRef: 'Beyond the paper (§1 claims it)',
   params,
   presets: [
@@ -206,21 +237,30 @@ export default defineDemo({
       { label: 'A and B', tex: `A = ${texQuat(o.qA)},\\quad B = ${texQuat(o.qB)}` },
       {
         label: 'Shorter arc',
-        tex: o.flipped
-          ? `A\\cdot B = ${texNum(o.dotAB)} < 0:\\ \\text{use } {-B} = ${texQuat(o.qBUsed)}`
-          : `A\\cdot B = ${texNum(o.dotAB)} \\ge 0:\\ \\text{use } B \\text{ as it is}`,
+        tex:
+          o.arc === 'tie'
+            ? `A\\cdot B = 0:\\ \\text{both arcs are } 180^\\circ,\\ \\text{use } ${o.flipped ? `{-B} = ${texQuat(o.qBUsed)}` : 'B \\text{ as it is}'}`
+            : o.flipped
+              ? `A\\cdot B = ${numKeep(o.dotAB).replace('−', '-')} < 0:\\ \\text{use } {-B} = ${texQuat(o.qBUsed)}`
+              : `A\\cdot B = ${numKeep(o.dotAB)} > 0:\\ \\text{use } B \\text{ as it is}`,
       },
       { label: 'Euler angles (ZYX)', tex: `A: ${texEuler(o.eulerA)},\\ B: ${texEuler(o.eulerB)}` },
       {
         label: 'slerp',
-        tex: `\\operatorname{slerp}(A,B;t) = \\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega}A + \\frac{\\sin(t\\Omega)}{\\sin\\Omega}B,\\ \\ 2\\Omega = ${texNum(o.shortAngle, 1)}^\\circ`,
+        tex: `\\operatorname{slerp}(A,B;t) = \\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega}A + \\frac{\\sin(t\\Omega)}{\\sin\\Omega}${o.flipped ? '(-B)' : 'B'},\\ \\ 2\\Omega = ${texNum(o.shortAngle, 1)}^\\circ`,
       },
       { label: `Now (${METHOD_NAMES[m]})`, tex: `q(${texNum(p.t, 2)}) = ${texQuat(o.q)}` },
     ];
   },
   describe(p, o) {
     const m = p.method as Method;
-    const way = o.flipped ? ` Because A·B = ${num(o.dotAB)} is negative, slerp and nlerp use −B and turn ${deg(o.shortAngle)}, not ${deg(o.longAngle)}.` : '';
+    const [short, long] = twoAngles(o.shortAngle, o.longAngle);
+    const way =
+      o.arc === 'tie'
+        ? ` A·B = 0 to six decimals: both ways from A to B are 180° to a thousandth of a degree, and slerp and nlerp use ${o.flipped ? '−B' : 'B'}.`
+        : o.flipped
+          ? ` Because A·B = ${numKeep(o.dotAB)} is negative, slerp and nlerp use −B and turn ${short}°, not ${long}°.`
+          : '';
     return (
       `At t = ${num(p.t, 2)} the aircraft (moved by ${METHOD_NAMES[m]}) points its nose along ${vecWords(noseOf(o, m), 2)}; ` +
       `slerp turns at a steady ${deg(o.speedNowSlerp)} per unit of t, nlerp at ${deg(o.speedNowNlerp)} and Euler angles at ${deg(o.speedNowEuler)} now.${way}`

@@ -4,7 +4,7 @@
 import { h, keyboardScrollable, uid } from '../../ui/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import { num } from '../format.ts';
-import { METHOD_NAMES, METHODS, SPEED_SAMPLES, speedOf, type InterpolationOutputs, type InterpolationParams, type Method } from './index.ts';
+import { arcNote, METHOD_NAMES, METHODS, SPEED_SAMPLES, speedOf, type InterpolationOutputs, type InterpolationParams, type Method } from './index.ts';
 import './style.css';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
@@ -152,9 +152,7 @@ export function createPanel(_tools: PanelTools<InterpolationParams>): DemoPanel<
       title.textContent =
         `Angular speed against t. slerp: flat at ${num(sl.mean, 1)}° per unit t. ` +
         `nlerp: from ${num(nl.min, 1)}° to ${num(nl.max, 1)}°. Euler angles: from ${num(eu.min, 1)}° to ${num(eu.max, 1)}°.`;
-      note.textContent = o.flipped
-        ? `A·B = ${num(o.dotAB)} < 0, so slerp and nlerp go to −B, the same orientation as B: they turn ${num(o.shortAngle, 1)}° instead of ${num(o.longAngle, 1)}° (the long way is the dashed path).`
-        : `A·B = ${num(o.dotAB)} ≥ 0: B is already on the shorter arc; slerp turns ${num(o.shortAngle, 1)}°.`;
+      note.textContent = arcNote(o);
     },
   };
 }

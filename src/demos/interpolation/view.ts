@@ -1,7 +1,8 @@
 // The 3D view of interpolation: the unit sphere, the paths the aircraft's nose traces from A to B
 // under each method (a line, and dots at every 0.05 of t, so that bunched dots mean slow and spread
 // dots fast), a marker of its own shape for each method at the current t, the long way round
-// (dashed) when B's quaternion had to be negated, and the aircraft turned by the chosen method.
+// (dashed) when B's quaternion had to be negated and that way is longer, and the aircraft turned
+// by the chosen method.
 import {
   BoxGeometry,
   BufferAttribute,

@@ -1,11 +1,12 @@
 // The step-through panel of rotate-vector: the paper's algebra of §4 (Q v Q* worked out with the
 // product rule of eq. 6, the cross product as a determinant) with the reader's numbers, one step at
 // a time or all at once. With the preset "The paper's example" it is the paper's own computation
-// (u = i, θ = 45°, v = j), written exactly (√2/2), with the slips of the printed lines corrected.
+// (u = i, the paper's angle α = 45°, v = j), written exactly (√2/2), with the slips of the printed
+// lines corrected.
 import { conjugate, cross, dot3, multiply, pure, scale3, type Quat, type Vec3 } from '../../math/index.ts';
 import { h } from '../../ui/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
-import { deg, vecWords } from '../format.ts';
+import { degKeep, vecWords } from '../format.ts';
 import { texExact, texQuatTerms, texVecTerms, wordsExact } from './exact.ts';
 import type { RotateVectorOutputs, RotateVectorParams } from './index.ts';
 import { stepItem, type StepContent } from './panel-kit.ts';
@@ -37,21 +38,29 @@ export function stepsFor(p: RotateVectorParams, o: RotateVectorOutputs): StepCon
   const bName = forward ? 'Q^{*}' : 'Q';
   const op = `${aName}\\,v\\,${bName}`;
   const paper = p.encoding === 'paper';
-  const sym = paper ? '\\theta' : '\\tfrac{\\theta}{2}';
-  const phi = o.halfAngle;
+  // The angle in Q: the paper's α, or half the turn θ (the same number, o.halfAngle).
+  const sym = paper ? '\\alpha' : '\\tfrac{\\theta}{2}';
+  const half = o.halfAngle;
 
   const b0x = scale3(xVec, b[0]);
   const x0b = scale3(bVec, x[0]);
   const xb = cross(xVec, bVec);
   const e = (n: number): string => texExact(n);
-  const sense = forward ? 'counter-clockwise' : 'clockwise';
+  // The turn w makes from v, counter-clockwise about u when positive: θ for Q v Q*, −θ for Q* v Q.
+  const made = forward ? o.turn : -o.turn;
+  const sense = made > 0 ? 'counter-clockwise' : 'clockwise';
+  const which = paper ? `θ = 2α = ${degKeep(o.turn)}, twice the paper's angle α in Q` : `θ = ${degKeep(o.turn)}`;
+  const result =
+    made === 0
+      ? `So w = ${vecWords(o.w)}: a turn by 0° leaves v where it is.`
+      : `So w = ${vecWords(o.w)}: v turned by ${degKeep(Math.abs(made))} about u, ${sense} seen from the tip of u (${forward ? `the turn ${which}` : `Q* v Q turns by −θ; ${which}`}).`;
   return [
     {
       text: paper
-        ? "The unit quaternion in the paper's encoding, and its conjugate (eq. 9): the same angle with the sign of u flipped."
-        : 'The unit quaternion of the turn, with the half angle, and its conjugate (eq. 9).',
+        ? "The unit quaternion in the paper's encoding, with the paper's angle α (half the turn θ), and its conjugate (eq. 9): the same angle with the sign of u flipped."
+        : 'The unit quaternion of the turn θ, with the half angle θ/2, and its conjugate (eq. 9).',
       tex: [
-        `Q = \\cos ${sym} + \\hat u \\sin ${sym},\\qquad ${sym} = ${e(phi)}^\\circ,\\quad \\hat u = ${texVecTerms(o.unitAxis)}`,
+        `Q = \\cos ${sym} + \\hat u \\sin ${sym},\\qquad ${sym} = ${e(half)}^\\circ,\\quad \\hat u = ${texVecTerms(o.unitAxis)}`,
         `Q = ${texQuatTerms(q)},\\qquad Q^{*} = ${texQuatTerms(qc)}`,
       ],
     },
@@ -84,7 +93,7 @@ export function stepsFor(p: RotateVectorParams, o: RotateVectorOutputs): StepCon
     {
       text: 'Add the pieces:',
       tex: [`${op} = ${sumOfTerms([x0b, b0x, xb])} = ${texVecTerms([whole[1], whole[2], whole[3]])}`],
-      note: `So w = ${vecWords(o.w)}: v turned by ${deg(o.turn)} (${paper ? 'twice the angle θ in Q' : 'the angle θ'}) about u, ${sense} seen from the tip of u.`,
+      note: result,
     },
   ];
 }

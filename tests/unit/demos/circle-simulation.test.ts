@@ -1,5 +1,6 @@
 // circle-simulation's compute(): Table 3's rotation and its matrix pipeline, checked against three.js
 // (an independent implementation), and the facts the §6 text rests on (ERRATA 8).
+import fc from 'fast-check';
 import { Matrix4, Quaternion, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import demo, {
@@ -127,5 +128,67 @@ describe('circle-simulation compute', () => {
       }
     const labels = demo.readouts(base, compute(base)).map((r) => r.label);
     expect(labels).toEqual(expect.arrayContaining(['Q (Table 3)', 'ExportToMatrix(Q)', 'GL_MODELVIEW', 'GL_MODELVIEW × mat']));
+  });
+});
+
+describe('circle-simulation: the words, for every axis, angle and point', () => {
+  it('a point on the axis does not move: no "full circle of radius 0"', () => {
+    // Old: "The point i of the circle, turned 120° about the x axis, is at i. In 3D its path is a full circle of radius 0 about the axis."
+    const p = { ...base, axis: [1, 0, 0] as [number, number, number], angle: 120, t: 0, view: '3d' as const };
+    const o = compute(p);
+    expect(demo.describe(p, o)).toBe('The point i of the circle, turned 120° about the x axis, is at i. It lies on the axis, so the turn does not move it.');
+    const path = demo.readouts(p, o).find((r) => r.label === 'Whole path')!;
+    expect('tex' in path && path.tex).toBe('\\text{a point: it lies on the axis and does not move}');
+    // Old: "turned 360°" for 359.96°.
+    const q = { ...base, angle: 359.96, view: '3d' as const };
+    expect(demo.describe(q, compute(q))).toContain('turned 359.96° about the y axis');
+    // A point 1e-8 off the axis still runs on a circle, however small: never "radius 0".
+    const r = { ...base, axis: [1, 1e-8, 0] as [number, number, number], angle: 90, t: 0, view: '3d' as const };
+    expect(demo.describe(r, compute(r))).toContain('In 3D its path is a full circle of radius less than 0.000001 about the axis.');
+  });
+
+  it('the sentence says where three.js puts the point, what the paper view shows, and the circle it runs on', () => {
+    const axisArb = fc.oneof(
+      fc.constantFrom<[number, number, number]>([1, 1, 1], [-1, -1, -1], [1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, -1], [1, 1, 0]),
+      fc.tuple(fc.double({ min: -3, max: 3, noNaN: true }), fc.double({ min: -3, max: 3, noNaN: true }), fc.double({ min: -3, max: 3, noNaN: true })).filter((a) => Math.hypot(...a) > 0.01),
+    );
+    const angleArb = fc.oneof(fc.constantFrom(0, 90, 180, 359, 360), fc.double({ min: 0, max: 360, noNaN: true }));
+    const tArb = fc.oneof(fc.constantFrom(0, 45, 90, 180, 270, 360), fc.double({ min: 0, max: 360, noNaN: true }));
+    fc.assert(
+      fc.property(axisArb, angleArb, tArb, fc.constantFrom('paper' as const, '3d' as const), (axis, angle, t, view) => {
+        const p = { ...base, axis, angle, t, view };
+        const o = compute(p);
+        const words = demo.describe(p, o);
+        const w = expected(axis, angle, t);
+        w.toArray().forEach((x, i) => expect(o.w[i]).toBeCloseTo(x, 9));
+        const u = new Vector3(...axis).normalize();
+        const v = new Vector3(Math.cos((t * Math.PI) / 180), Math.sin((t * Math.PI) / 180), 0);
+        const centre = u.clone().multiplyScalar(v.dot(u));
+        const radius = v.clone().sub(centre).length();
+        if (view === 'paper') {
+          const m = /drawn at \((−?[\d.]+), (−?[\d.]+)\) and its depth z = (−?[\d.]+) cannot be seen\.$/.exec(words)!;
+          [w.x, w.y, w.z].forEach((x, i) => expect(Math.abs(Number(m[i + 1]!.replace('−', '-')) - x)).toBeLessThanOrEqual(0.0005 + 1e-12));
+          return;
+        }
+        // On the axis below 1e-9 (ON_AXIS); between 1e-10 and 1e-8 either sentence is true to rounding.
+        if (radius < 1e-10) {
+          expect(words).toContain('It lies on the axis, so the turn does not move it.');
+          return;
+        }
+        if (radius > 1e-8) {
+          const m = /In 3D its path is a full circle of radius (less than 0\.000001|[\d.]+) about the axis\.$/.exec(words)!;
+          expect(m, words).not.toBeNull();
+          if (m[1]!.startsWith('less')) expect(radius).toBeLessThan(1e-6);
+          else {
+            expect(Number(m[1])).toBeGreaterThan(0);
+            expect(Math.abs(Number(m[1]) - radius)).toBeLessThanOrEqual(Math.max(0.0005, radius * 1e-3));
+          }
+          // Every turn, and the whole turn: the point stays at that distance from the axis and comes back.
+          for (const a of [0, 73, 180, 290, 360]) expect(expected(axis, a, t).sub(centre).length()).toBeCloseTo(radius, 9);
+          expect(expected(axis, 360, t).distanceTo(v)).toBeLessThan(1e-9);
+        }
+      }),
+      { numRuns: 400 },
+    );
   });
 });

@@ -1,10 +1,12 @@
 // color-rotation's compute() and CPU path: the paper's experiment, the BGR/RGB handedness (ERRATA 9),
 // the grey-axis hue rotation, and the CPU image path against three.js (an independent implementation).
+import fc from 'fast-check';
 import { Matrix3, Matrix4, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
-import demo, { axisName, colourName, compute, type ColorRotationParams } from '../../../src/demos/color-rotation/index.ts';
+import demo, { axisName, clippedWords, colourName, colourWords, compute, type ColorRotationParams } from '../../../src/demos/color-rotation/index.ts';
 import {
   colourTurn,
+  CLIP_EPSILON,
   colourWheel,
   generatedImage,
   hsv,
@@ -162,5 +164,118 @@ describe('color-rotation: the CPU path and the images', () => {
     expect(demo.describe(p, o)).toBe(
       'Your image, turned 120° about the grey diagonal (RGB order, Q v Q*): red becomes (0, 1, 0), green, green becomes (0, 0, 1), blue, blue becomes (1, 0, 0), red.',
     );
+  });
+});
+
+const real = (min: number, max: number) => fc.double({ min, max, noNaN: true, noDefaultInfinity: true });
+const axisEdge = fc.oneof(
+  fc.constantFrom<[number, number, number]>([1, 1, 1], [-1, -1, -1], [0, 1, 0], [1, 0, 0], [0, 0, 1], [1, 1, 0], [1e-6, 0, 0]),
+  fc.tuple(real(-3, 3), real(-3, 3), real(-3, 3)).filter((a) => Math.hypot(...a) > 0.01),
+);
+const angleEdge = fc.oneof(fc.constantFrom(0, 90, -90, 180, -180, 360, -360, 359, 120), real(-360, 360));
+
+describe('color-rotation: every sentence, for every setting', () => {
+  it('the angle’s help says which way the colours turn in each order and matrix (it said counter-clockwise always)', () => {
+    const help = demo.params.find((s) => s.name === 'angle')!.help!;
+    expect(help).toBe('The angle θ of the turn the code asks for. With RGB order and M every colour turns by θ, counter-clockwise seen from the tip of the axis; the BGR order and the transposed matrix Mᵀ each turn it the other way.');
+    fc.assert(
+      fc.property(axisEdge, angleEdge, fc.constantFrom('rgb' as const, 'bgr' as const), fc.constantFrom('ccw' as const, 'cw' as const), (axis, angle, order, direction) => {
+        const o = compute({ ...base, axis, angle, order, direction });
+        // "each turn it the other way": the sense flips once for BGR and once for Mᵀ.
+        const sense = (order === 'bgr' ? -1 : 1) * (direction === 'cw' ? -1 : 1);
+        expect(o.effectiveAngle).toBe(sense * angle);
+        for (const c of [[1, 0, 0], [0.2, 0.5, 0.9]] as [number, number, number][]) close(turnColour(colourTurn(axis, angle, order, direction), c), threeTurn(axis, sense * angle, c).toArray(), 9);
+        // "The turn, in RGB: …° about û"
+        const line = demo.readouts({ ...base, axis, angle, order, direction }, o).find((r) => r.label === 'The turn, in RGB')!;
+        expect('tex' in line && Number(/^\{(-?[\d.]+)\^\\circ\}/.exec(line.tex)![1])).toBeCloseTo(sense * angle, 1);
+      }),
+      { numRuns: 200 },
+    );
+  });
+
+  it('in BGR order the quaternion is written with the stored axis û_bgr, whose components it holds', () => {
+    const p = { ...base, axis: [1, 0, 0] as [number, number, number], angle: 90, order: 'bgr' as const };
+    const o = compute(p);
+    // Q = cos 45° + k sin 45°: the red axis is (0, 0, 1) in (b, g, r).
+    close(o.q, [Math.SQRT1_2, 0, 0, Math.SQRT1_2]);
+    const q = demo.readouts(p, o).find((r) => r.label.startsWith('Quaternion'))!;
+    expect(q.label).toBe('Quaternion, on (b, g, r)');
+    expect('tex' in q && q.tex).toBe('Q = \\cos\\tfrac{\\theta}{2} + \\hat u_{bgr}\\sin\\tfrac{\\theta}{2} = 0.707 + 0\\,i + 0\\,j + 0.707\\,k');
+    fc.assert(
+      fc.property(axisEdge, angleEdge, fc.constantFrom('rgb' as const, 'bgr' as const), (axis, angle, order) => {
+        const o = compute({ ...base, axis, angle, order });
+        const s = Math.sin((angle * Math.PI) / 360);
+        close(o.q, [Math.cos((angle * Math.PI) / 360), ...o.storedAxis.map((x) => x * s)], 12);
+      }),
+      { numRuns: 100 },
+    );
+  });
+
+  it('a colour called outside the cube shows a number outside [0, 1]; one inside never does', () => {
+    // Old: "(1, 0, 0), outside the cube, which clips to red" for (1.003, 0, 0).
+    expect(colourWords([1.003, 0, 0])).toBe('(1.003, 0, 0), outside the cube, which clips to red');
+    expect(colourWords([1.001, 0, 0])).toBe('(1, 0, 0), red');
+    fc.assert(
+      fc.property(fc.tuple(real(-0.1, 1.1), real(-0.1, 1.1), real(-0.1, 1.1)), (c) => {
+        const words = colourWords(c);
+        const shown = /^\(([^)]*)\)/.exec(words)![1]!.split(', ').map((x) => Number(x.replace('−', '-')));
+        const outside = c.some((x) => x < -CLIP_EPSILON || x > 1 + CLIP_EPSILON);
+        expect(words.includes('outside the cube')).toBe(outside);
+        expect(shown.some((x) => x < 0 || x > 1)).toBe(outside);
+      }),
+      { numRuns: 500 },
+    );
+  });
+
+  it('the share of clipped pixels never reads 0% when some are, or 100% when not all are', () => {
+    // Old: "0% of its pixels are clipped" for 1 pixel in 19 200.
+    expect(clippedWords(1, 19200)).toBe('less than 0.1%');
+    expect(clippedWords(19199, 19200)).toBe('more than 99.9%');
+    expect(clippedWords(0, 19200)).toBe('none');
+    expect(clippedWords(19200, 19200)).toBe('all');
+    expect(clippedWords(2400, 19200)).toBe('12.5%');
+    const img = generatedImage('wheel');
+    fc.assert(
+      fc.property(axisEdge, angleEdge, fc.constantFrom('rgb' as const, 'bgr' as const), fc.constantFrom('ccw' as const, 'cw' as const), (axis, angle, order, direction) => {
+        const p = { ...base, image: 'wheel' as const, axis, angle, order, direction };
+        const o = compute(p);
+        // The count from three.js: each pixel turned by the sense-corrected angle, outside the cube by more than CLIP_EPSILON.
+        const sense = (order === 'bgr' ? -1 : 1) * (direction === 'cw' ? -1 : 1);
+        const m = new Matrix3().setFromMatrix4(new Matrix4().makeRotationAxis(new Vector3(...axis).normalize(), (sense * angle * Math.PI) / 180));
+        let outside = 0;
+        let borderline = 0;
+        for (let i = 0; i < img.width * img.height; i++) {
+          const v = new Vector3(img.data[i * 4]! / 255, img.data[i * 4 + 1]! / 255, img.data[i * 4 + 2]! / 255).applyMatrix3(m).toArray();
+          if (v.some((x) => x < -CLIP_EPSILON || x > 1 + CLIP_EPSILON)) outside++;
+          if (v.some((x) => Math.abs(x + CLIP_EPSILON) < 1e-9 || Math.abs(x - 1 - CLIP_EPSILON) < 1e-9)) borderline++;
+        }
+        expect(Math.abs(o.clippedCount! - outside)).toBeLessThanOrEqual(borderline);
+        const words = demo.describe(p, o);
+        const total = img.width * img.height;
+        if (o.clippedCount === 0) expect(words).toContain('; no pixel is clipped.');
+        else if (o.clippedCount === total) expect(words).toContain('; all its pixels are clipped.');
+        else {
+          const pct = /; (less than 0\.1%|more than 99\.9%|([\d.]+)%) of its pixels are clipped\.$/.exec(words)!;
+          expect(pct, words).not.toBeNull();
+          if (pct[2]) {
+            expect(Number(pct[2])).toBeGreaterThan(0);
+            expect(Number(pct[2])).toBeLessThan(100);
+            expect(Math.abs(Number(pct[2]) - (100 * o.clippedCount!) / total)).toBeLessThanOrEqual(0.05 + 1e-9);
+          }
+        }
+      }),
+      { numRuns: 60 },
+    );
+  });
+
+  it('for your own file the readout does not ask to turn on marking that is already on', () => {
+    const on = { ...base, image: 'file' as const, clip: true };
+    const off = { ...base, image: 'file' as const, clip: false };
+    const text = (p: ColorRotationParams) => {
+      const r = demo.readouts(p, compute(p)).find((l) => l.label === 'Clipped pixels')!;
+      return 'text' in r ? r.text : '';
+    };
+    expect(text(on)).toBe('Your file: the striped pixels are the clipped ones.');
+    expect(text(off)).toBe('Your file: turn on “Mark clipped pixels” to see them.');
   });
 });

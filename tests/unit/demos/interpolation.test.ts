@@ -4,7 +4,7 @@
 import fc from 'fast-check';
 import { Euler, Quaternion, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
-import demo, { compute, PATH_POINTS, type InterpolationParams } from '../../../src/demos/interpolation/index.ts';
+import demo, { arcNote, compute, PATH_POINTS, TIE, type InterpolationParams } from '../../../src/demos/interpolation/index.ts';
 import { niceTop, spread } from '../../../src/demos/interpolation/panel.ts';
 import { defaults } from '../../../src/params/schema.ts';
 
@@ -113,5 +113,96 @@ describe('interpolation compute', () => {
     }
     expect(spread([2, 2, 2]).spread).toBe(0);
     expect(spread([1, 3]).spread).toBe(1);
+  });
+});
+
+const axisEdge = fc.oneof(
+  fc.constantFrom<[number, number, number]>([1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1], [-1, -1, -1], [1, -1, 1], [1e-6, 0, 0], [1000, 0.001, -3]),
+  axisArb,
+);
+const angleEdge = fc.oneof(fc.constantFrom(0, 180, -180, 360, -360, 359, -359, 90, 180.00001, 179.99999), fc.double({ min: -360, max: 360, noNaN: true }));
+const pairArb = fc.record({ axisA: axisEdge, angleA: angleEdge, axisB: axisEdge, angleB: angleEdge, t: fc.double({ min: 0, max: 1, noNaN: true }) });
+const read = (s: string): number => Number(s.replace('−', '-'));
+
+describe('interpolation: the words about the two arcs', () => {
+  it('says slerp’s speed is always flat, not that only slerp’s is: Euler angles are flat too for two turns about z', () => {
+    const p = { ...base, axisA: [0, 0, 1] as [number, number, number], angleA: -60, axisB: [0, 0, 1] as [number, number, number], angleB: 110 };
+    const o = compute(p);
+    expect(spread(o.speedEuler).spread).toBeLessThan(1e-6);
+    expect(demo.summary).not.toContain('only slerp');
+    expect(demo.summary).toContain('slerp’s is always flat');
+  });
+
+  it('at A·B = 0 the two ways are equally long: no "shorter arc", no "180° instead of 180°"', () => {
+    // A = 1, B a half-turn about z: A·B = 6e-17. The old note: "A·B = 0 ≥ 0: B is already on the shorter arc".
+    const half = compute({ ...base, axisA: [1, 0, 0], angleA: 0, axisB: [0, 0, 1], angleB: 180 });
+    expect(half.arc).toBe('tie');
+    expect(arcNote(half)).toBe('A·B = 0 to six decimals: the two ways from A to B are both 180° to a thousandth of a degree; slerp and nlerp go to B.');
+    // A hair past the half-turn A·B = −9e-8 < 0. The old note: "they turn 180° instead of 180° (the long way is the dashed path)".
+    const past = compute({ ...base, axisA: [1, 0, 0], angleA: 0, axisB: [0, 0, 1], angleB: 180.00001 });
+    expect(past.dotAB).toBeLessThan(0);
+    expect(arcNote(past)).toBe('A·B = 0 to six decimals: the two ways from A to B are both 180° to a thousandth of a degree; slerp and nlerp go to −B, the same orientation as B.');
+    expect(past.pathLong).toEqual([]);
+    // Perpendicular half-turns: A·B = 0.
+    expect(compute({ ...base, axisA: [1, 0, 0], angleA: 180, axisB: [0, 1, 0], angleB: 180 }).arc).toBe('tie');
+    // A little further, the words show enough digits to tell the two turns apart.
+    const near = compute({ ...base, axisA: [1, 0, 0], angleA: 0, axisB: [0, 0, 1], angleB: 180.01 });
+    expect(arcNote(near)).toBe('A·B = −0.0001 < 0, so slerp and nlerp go to −B, the same orientation as B: they turn 179.99° instead of 180.01° (the long way is the dashed path).');
+  });
+
+  it('for B = −A (the same orientation) there is no one long way to draw, and the note does not point to it', () => {
+    const o = compute({ ...base, axisA: [0, 0, 1], angleA: 0, axisB: [0.3, 1, 0], angleB: 360 });
+    expect(o.dotAB).toBeCloseTo(-1, 12);
+    expect(o.pathLong).toEqual([]);
+    expect(arcNote(o)).toBe('A·B = −1 < 0, so slerp and nlerp go to −B, the same orientation as B: they turn 0° instead of 360°.');
+  });
+
+  it('every verdict on the arcs matches its definition over random pairs and the edge cases (three.js)', () => {
+    fc.assert(
+      fc.property(pairArb, (pair) => {
+        const p = { ...base, ...pair };
+        const o = compute(p);
+        const qa = threeQ(p.axisA, p.angleA);
+        const qb = threeQ(p.axisB, p.angleB);
+        const d = qa.dot(qb);
+        const shortDeg = (qa.angleTo(qb) * 180) / Math.PI;
+        expect(o.dotAB).toBeCloseTo(d, 12);
+        expect(Math.abs(o.shortAngle - shortDeg)).toBeLessThan(1e-4);
+        const note = arcNote(o);
+        const words = demo.describe(p, o);
+        if (Math.abs(d) < TIE - 1e-12) expect(o.arc).toBe('tie');
+        if (o.arc === 'tie') {
+          expect(Math.abs(d)).toBeLessThan(TIE + 1e-12);
+          // Both ways are 180° to a thousandth of a degree.
+          expect(Math.abs(shortDeg - 180)).toBeLessThan(1e-3);
+          expect(note).toContain('both 180° to a thousandth of a degree');
+          expect(note.endsWith(o.flipped ? 'go to −B, the same orientation as B.' : 'go to B.')).toBe(true);
+          expect(o.pathLong).toEqual([]);
+          return;
+        }
+        const m = /^A·B = (−?[\d.]+) ([<>]) 0/.exec(note)!;
+        expect(m, note).not.toBeNull();
+        expect(m[2]).toBe(d < 0 ? '<' : '>');
+        expect(read(m[1]!)).not.toBe(0);
+        expect(Math.abs(read(m[1]!) - d)).toBeLessThan(1e-3);
+        expect(o.flipped).toBe(d < 0);
+        // slerp's result at t is on the shorter arc: three.js's slerp (which also flips) agrees.
+        const mine = new Quaternion(o.qSlerp[1], o.qSlerp[2], o.qSlerp[3], o.qSlerp[0]);
+        expect(mine.angleTo(qa.clone().slerp(qb, p.t))).toBeLessThan(1e-5);
+        if (o.arc === 'keep') {
+          expect(note).toMatch(/B is already on the shorter arc; slerp turns [\d.]+°\.$/);
+          expect(shortDeg).toBeLessThan(180);
+          return;
+        }
+        const turns = /they turn ([\d.]+)° instead of ([\d.]+)°/.exec(note)!;
+        expect(turns[1]).not.toBe(turns[2]);
+        expect(Math.abs(Number(turns[1]) - shortDeg)).toBeLessThan(0.06);
+        expect(Math.abs(Number(turns[2]) - (360 - shortDeg))).toBeLessThan(0.06);
+        expect(Number(turns[1])).toBeLessThan(Number(turns[2]));
+        expect(note.includes('the dashed path')).toBe(o.pathLong.length > 0);
+        expect(words).toContain(`slerp and nlerp use −B and turn ${turns[1]}°, not ${turns[2]}°.`);
+      }),
+      { numRuns: 400 },
+    );
   });
 });
