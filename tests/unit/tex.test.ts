@@ -150,7 +150,7 @@ describe('the article', () => {
     const html = typesetTex(expandIncludes('<!-- include index.html -->', 'src').html);
     expect(/\\\(|\\\[/.test(html), 'TeX left untypeset').toBe(false);
     expect((html.match(/<math class="tex"/g) ?? []).length).toBeGreaterThan(600);
-    expect(html.match(/<span class="eq-tag">\(\d+\)<\/span>/g)).toEqual(['1', '4', '6', '7', '8'].map((n) => `<span class="eq-tag">(${n})</span>`));
+    expect(html.match(/<span class="eq-tag">\(\d+\)<\/span>/g)).toEqual(['1', '4', '6', '7', '8', '9'].map((n) => `<span class="eq-tag">(${n})</span>`));
     expect(() => typesetTex('\\(\\foo\\)')).toThrow(/unknown command \\foo/);
   });
 });
