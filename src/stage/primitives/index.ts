@@ -109,8 +109,10 @@ function keepInView(sprite: Sprite, camera: Camera): void {
   const gone = Math.abs(ndcX) - halfX >= 1 || Math.abs(ndcY) - halfY >= 1;
   const named = gone && anchorInView(sprite, camera, 2 * halfX, 2 * halfY);
   const dx = inward(ndcX, halfX, named);
-  const dy = inward(ndcY, halfY, named);
+  let dy = inward(ndcY, halfY, named);
   if (dx === 0 && dy === 0) return;
+  // Moved in sideways onto the point it names (an arrow's tip at the edge): slide it up or down off that point.
+  if (dx !== 0 && dy === 0) dy = offAnchor(sprite, camera, ndcX + dx, ndcY, halfX, halfY);
   c.x += (dx * w) / (p[0] as number);
   c.y += (dy * w) / (p[5] as number);
   c.applyMatrix4(camera.matrixWorld);
@@ -126,6 +128,22 @@ function anchorInView(sprite: Sprite, camera: Camera, marginX: number, marginY: 
   if (sprite.parent) a.applyMatrix4(sprite.parent.matrixWorld);
   a.project(camera);
   return Math.abs(a.x) <= 1 + marginX && Math.abs(a.y) <= 1 + marginY && Math.abs(a.z) <= 1;
+}
+
+/** How far up or down (in normalised device coordinates) a label centred at (x, y), half-sized (halfX, halfY), must
+ * move so as not to cover its anchor: 0 if it does not cover it (or has none); else just clear of it, above the anchor
+ * where there is room in the view, below it otherwise. */
+function offAnchor(sprite: Sprite, camera: Camera, x: number, y: number, halfX: number, halfY: number): number {
+  const anchor = labelAnchors.get(sprite);
+  if (!anchor) return 0;
+  const a = anchorAt.copy(anchor);
+  if (sprite.parent) a.applyMatrix4(sprite.parent.matrixWorld);
+  a.project(camera);
+  // A margin of a fifth of the label's height, so that the label's halo clears an arrowhead round the point.
+  const margin = 0.2 * halfY;
+  if (Math.abs(a.x - x) > halfX + margin || Math.abs(a.y - y) > halfY + margin) return 0;
+  const above = a.y + margin + halfY;
+  return (above + halfY <= 1 ? above : a.y - margin - halfY) - y;
 }
 
 /** How far (in normalised device coordinates) a label centred at `at`, `half` wide each side, must move to lie

@@ -101,6 +101,32 @@ describe('keepReadable', () => {
     expect(new Vector3().setFromMatrixPosition(far.label.matrixWorld).y).toBe(halfView + 1.2);
   });
 
+  it('slides a label moved in sideways off the point it names, above it where there is room (an arrow’s tip at the edge)', () => {
+    const halfView = 5 * Math.tan((20 * Math.PI) / 180);
+    const halfWidth = halfView * 1.5;
+    // An arrow's tip just inside the left edge, its label 0.2 to the left of it, half out of the view.
+    const { label, camera } = scene(-halfWidth - 0.1, 0);
+    setLabelAnchor(label, -halfWidth + 0.1, 0, 0);
+    keepReadable(label, renderer(600, 1), camera, 0.3, 0.2);
+    const at = new Vector3().setFromMatrixPosition(label.matrixWorld);
+    expect(at.x - 0.15).toBeCloseTo(-halfWidth, 9); // all of it shows
+    expect(at.y - 0.1).toBeGreaterThan(0); // its lower edge above the tip: it no longer covers it
+    expect(at.y - 0.1).toBeLessThan(0.05); // and it stays beside it
+
+    // Near the top edge there is no room above: it goes below the tip.
+    const top = scene(-halfWidth - 0.1, halfView - 0.15);
+    setLabelAnchor(top.label, -halfWidth + 0.1, halfView - 0.15, 0);
+    keepReadable(top.label, renderer(600, 1), top.camera, 0.3, 0.2);
+    const low = new Vector3().setFromMatrixPosition(top.label.matrixWorld);
+    expect(low.y + 0.1).toBeLessThan(halfView - 0.15);
+
+    // A label moved in that does not cover its anchor stays at its height.
+    const clear = scene(-halfWidth - 0.1, 0);
+    setLabelAnchor(clear.label, -halfWidth + 0.1, 0.6, 0);
+    keepReadable(clear.label, renderer(600, 1), clear.camera, 0.3, 0.2);
+    expect(new Vector3().setFromMatrixPosition(clear.label.matrixWorld).y).toBe(0);
+  });
+
   it('reckons with where a label sits on its position (its center): one drawn to the right of it', () => {
     const halfView = 5 * Math.tan((20 * Math.PI) / 180);
     const halfWidth = halfView * 1.5;
