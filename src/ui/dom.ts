@@ -90,6 +90,9 @@ export function keyboardScrollable<T extends HTMLElement>(el: T, label = 'Wide f
   overflowWatcher ??= new ResizeObserver((entries) => {
     for (const entry of entries) {
       const box = entry.target as HTMLElement;
+      // A box off screen in a section the browser skips (content-visibility: auto) is reported with no size: keep
+      // what it was found to be when last laid out (a tool that measures it lays it out and finds it overflowing).
+      if (entry.contentRect.width === 0 && entry.contentRect.height === 0) continue;
       if (box.scrollWidth > box.clientWidth + 1) {
         box.tabIndex = 0;
         if (!box.hasAttribute('role')) box.setAttribute('role', 'group');

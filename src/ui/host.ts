@@ -7,7 +7,6 @@ import { coerce, defaults, type ParamValue } from '../params/schema.ts';
 import { createStore, type ChangeSource } from '../params/store.ts';
 import { readUrlParams } from '../params/url.ts';
 import { buildControls } from './controls.ts';
-import { openEmbedDialog } from './embed-dialog.ts';
 import { linkFor, urlPrefix } from './links.ts';
 import { claimStem, debounce, h, perFrame } from './dom.ts';
 import { createLocalState } from './local-state.ts';
@@ -82,7 +81,10 @@ export function mountDemo(container: HTMLElement, demo: AnyDemo, options: MountO
   const actions = h('div', { class: 'demo-actions' }, resetButton, copyButton);
   if (options.mode === 'article') {
     const embedButton = h('button', { type: 'button', class: 'action', 'aria-haspopup': 'dialog' }, 'Embed');
-    embedButton.addEventListener('click', () => openEmbedDialog(demo, store.get(), embedButton));
+    // The dialog's code loads on the first click: most readers never embed, and it is not needed to read.
+    embedButton.addEventListener('click', () => {
+      void import('./embed-dialog.ts').then(({ openEmbedDialog }) => openEmbedDialog(demo, store.get(), embedButton));
+    });
     actions.append(embedButton);
   }
   if (options.mode === 'embed') {
