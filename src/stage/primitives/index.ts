@@ -86,8 +86,9 @@ export function keepReadable(sprite: Sprite, renderer: WebGLRenderer, camera: Ca
   keepInView(sprite, camera);
 }
 
-/** Moves a label that is partly out of its view (past an edge by less than its size), or whose anchor is in the view
- * (or within the label's size of it), in until all of it shows. */
+/** Moves a label that covers the point it names off that point, then a label that is partly out of its view (past
+ * an edge by less than its size), or whose anchor is in the view (or within the label's size of it), in until all of
+ * it shows, and off its anchor again if coming in put it there. */
 function keepInView(sprite: Sprite, camera: Camera): void {
   const m = sprite.matrixWorld.elements;
   const p = camera.projectionMatrix.elements;
@@ -102,48 +103,65 @@ function keepInView(sprite: Sprite, camera: Camera): void {
   const midY = c.y + (0.5 - sprite.center.y) * height;
   const halfX = ((p[0] as number) * width) / 2 / w;
   const halfY = ((p[5] as number) * height) / 2 / w;
-  const ndcX = ((p[0] as number) * midX + (p[8] as number) * c.z + (p[12] as number)) / w;
-  const ndcY = ((p[5] as number) * midY + (p[9] as number) * c.z + (p[13] as number)) / w;
+  let ndcX = ((p[0] as number) * midX + (p[8] as number) * c.z + (p[12] as number)) / w;
+  let ndcY = ((p[5] as number) * midY + (p[9] as number) * c.z + (p[13] as number)) / w;
+  // A margin round the point a label names, so that its halo clears an arrowhead there: a fifth of its height.
+  const marginY = 0.2 * halfY;
+  const marginX = (marginY * (p[0] as number)) / (p[5] as number);
+  // Over the point it names (a long label beyond an arrow's tip reaches back over the head): away from that point,
+  // along the line from it to the label, until clear.
+  const anchor = anchorNdc(sprite, camera);
+  let [sx, sy] = anchor ? clearOf(anchor, ndcX, ndcY, halfX + marginX, halfY + marginY) : [0, 0];
+  ndcX += sx;
+  ndcY += sy;
   // Wholly out of sight, it comes in only if what it names is on screen, or within a label's size of it (an
-  // arrow's tip at the very edge); asked only then.
+  // arrow's tip at the very edge).
   const gone = Math.abs(ndcX) - halfX >= 1 || Math.abs(ndcY) - halfY >= 1;
-  const named = gone && anchorInView(sprite, camera, 2 * halfX, 2 * halfY);
+  const named = gone && anchor !== null && Math.abs(anchor.x) <= 1 + 2 * halfX && Math.abs(anchor.y) <= 1 + 2 * halfY;
   const dx = inward(ndcX, halfX, named);
   let dy = inward(ndcY, halfY, named);
-  if (dx === 0 && dy === 0) return;
-  // Moved in sideways onto the point it names (an arrow's tip at the edge): slide it up or down off that point.
-  if (dx !== 0 && dy === 0) dy = offAnchor(sprite, camera, ndcX + dx, ndcY, halfX, halfY);
-  c.x += (dx * w) / (p[0] as number);
-  c.y += (dy * w) / (p[5] as number);
+  // Moved in sideways onto the point it names (an arrow's tip at the edge): up or down off that point.
+  if (anchor && dx !== 0 && dy === 0) dy = offAnchor(anchor, ndcX + dx, ndcY, halfX + marginX, halfY + marginY, halfY);
+  sx += dx;
+  sy += dy;
+  if (sx === 0 && sy === 0) return;
+  c.x += (sx * w) / (p[0] as number);
+  c.y += (sy * w) / (p[5] as number);
   c.applyMatrix4(camera.matrixWorld);
   sprite.matrixWorld.setPosition(c);
 }
 
-/** Whether the point a label names is in its view, or past an edge by less than the margin (in normalised device
- * coordinates); false for a label without an anchor. */
-function anchorInView(sprite: Sprite, camera: Camera, marginX: number, marginY: number): boolean {
+/** The point a label names, in normalised device coordinates (in a scratch vector), or null (no anchor, or outside
+ * the camera's depth range). */
+function anchorNdc(sprite: Sprite, camera: Camera): Vector3 | null {
   const anchor = labelAnchors.get(sprite);
-  if (!anchor) return false;
+  if (!anchor) return null;
   const a = anchorAt.copy(anchor);
   if (sprite.parent) a.applyMatrix4(sprite.parent.matrixWorld);
   a.project(camera);
-  return Math.abs(a.x) <= 1 + marginX && Math.abs(a.y) <= 1 + marginY && Math.abs(a.z) <= 1;
+  return Math.abs(a.z) <= 1 ? a : null;
 }
 
-/** How far up or down (in normalised device coordinates) a label centred at (x, y), half-sized (halfX, halfY), must
- * move so as not to cover its anchor: 0 if it does not cover it (or has none); else just clear of it, above the anchor
- * where there is room in the view, below it otherwise. */
-function offAnchor(sprite: Sprite, camera: Camera, x: number, y: number, halfX: number, halfY: number): number {
-  const anchor = labelAnchors.get(sprite);
-  if (!anchor) return 0;
-  const a = anchorAt.copy(anchor);
-  if (sprite.parent) a.applyMatrix4(sprite.parent.matrixWorld);
-  a.project(camera);
-  // A margin of a fifth of the label's height, so that the label's halo clears an arrowhead round the point.
-  const margin = 0.2 * halfY;
-  if (Math.abs(a.x - x) > halfX + margin || Math.abs(a.y - y) > halfY + margin) return 0;
-  const above = a.y + margin + halfY;
-  return (above + halfY <= 1 ? above : a.y - margin - halfY) - y;
+/** The shift (normalised device coordinates) that takes a label centred at (x, y), reaching `reachX` and `reachY`
+ * each side (its half size and a margin), off the point `a`, along the line from a to the label: [0, 0] if it does
+ * not cover a. */
+function clearOf(a: Vector3, x: number, y: number, reachX: number, reachY: number): [number, number] {
+  const ox = x - a.x;
+  const oy = y - a.y;
+  if (Math.abs(ox) >= reachX || Math.abs(oy) >= reachY) return [0, 0];
+  const len = Math.hypot(ox, oy);
+  const [ux, uy] = len > 0 ? [ox / len, oy / len] : [0, 1];
+  const t = Math.min(ux !== 0 ? (reachX - Math.abs(ox)) / Math.abs(ux) : Infinity, uy !== 0 ? (reachY - Math.abs(oy)) / Math.abs(uy) : Infinity);
+  return [t * ux, t * uy];
+}
+
+/** How far up or down (normalised device coordinates) a label centred at (x, y), reaching `reachX` and `reachY` each
+ * side (its half size `halfY` and a margin), must move so as not to cover the point `a`: 0 if it does not; else just
+ * clear of it, above where there is room in the view, below otherwise. */
+function offAnchor(a: Vector3, x: number, y: number, reachX: number, reachY: number, halfY: number): number {
+  if (Math.abs(a.x - x) >= reachX || Math.abs(a.y - y) >= reachY) return 0;
+  const above = a.y + reachY;
+  return (above + halfY <= 1 ? above : a.y - reachY) - y;
 }
 
 /** How far (in normalised device coordinates) a label centred at `at`, `half` wide each side, must move to lie

@@ -127,6 +127,26 @@ describe('keepReadable', () => {
     expect(new Vector3().setFromMatrixPosition(clear.label.matrixWorld).y).toBe(0);
   });
 
+  it('moves a label that covers the point it names away from it, along the line from the point to the label', () => {
+    // A wide label whose centre is 0.1 right of and 0.05 below an arrow's tip: it covers the tip.
+    const { label, camera, parent } = scene(0.1, -0.05);
+    label.scale.set(0.6, 0.2, 1);
+    parent.updateMatrixWorld(true);
+    setLabelAnchor(label, 0, 0, 0);
+    keepReadable(label, renderer(600, 1), camera, 0.6, 0.2);
+    const at = new Vector3().setFromMatrixPosition(label.matrixWorld);
+    // Still on the same side of the tip, in the same direction (2 : −1), and now clear of it, by a fifth of its height.
+    expect(at.x / -at.y).toBeCloseTo(2, 9);
+    expect(Math.max(Math.abs(at.x) - 0.3, Math.abs(at.y) - 0.1)).toBeCloseTo(0.2 * 0.1, 9);
+    // A label beside its anchor is not moved.
+    const beside = scene(0.4, 0);
+    beside.label.scale.set(0.6, 0.2, 1);
+    beside.parent.updateMatrixWorld(true);
+    setLabelAnchor(beside.label, 0, 0, 0);
+    keepReadable(beside.label, renderer(600, 1), beside.camera, 0.6, 0.2);
+    expect(new Vector3().setFromMatrixPosition(beside.label.matrixWorld).x).toBe(0.4);
+  });
+
   it('reckons with where a label sits on its position (its center): one drawn to the right of it', () => {
     const halfView = 5 * Math.tan((20 * Math.PI) / 180);
     const halfWidth = halfView * 1.5;
