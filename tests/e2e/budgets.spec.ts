@@ -107,11 +107,21 @@ test('the article scrolled through: weight within budget, one WebGL2 context, dr
   }
   expect(d.drawsByPane['rotate-vector/main']! - c.drawsByPane['rotate-vector/main']!).toBeGreaterThan(0);
 
-  // axe, every demo mounted, in the light scheme and then the dark one.
+  // axe, every demo mounted, in the light scheme and then the dark one, with every section laid out and two frames
+  // given to the page to see it: axe measures a section the browser skips (content-visibility: auto) by laying it
+  // out itself, at a moment the page is never told of, so a wide box's tab stop (set on the page's next frame)
+  // would be judged on a layout the page had not seen.
   await page.evaluate(() => window.scrollTo(0, 0));
+  await page.evaluate(async () => {
+    for (const s of document.querySelectorAll<HTMLElement>('main > section')) s.style.contentVisibility = 'visible';
+    await new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)));
+  });
   await axe(page, 'the article (light)');
   await page.emulateMedia({ colorScheme: 'dark' });
   await axe(page, 'the article (dark)', true);
+  await page.evaluate(() => {
+    for (const s of document.querySelectorAll<HTMLElement>('main > section')) s.style.contentVisibility = '';
+  });
   policy.expectClean();
 });
 });
