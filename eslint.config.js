@@ -27,4 +27,15 @@ export default tseslint.config(
       'no-restricted-globals': ['error', 'document', 'window'],
     },
   },
+  {
+    // A demo imports no other demo's folder: what two demos share lives in src/demos/common/.
+    files: ['src/demos/*/*.ts'],
+    ignores: ['src/demos/common/**'],
+    rules: {
+      'no-restricted-imports': [
+        'error',
+        { patterns: [{ regex: '^\\.\\./(?!common/|\\.\\./)[^/]+/', message: "Move what demos share to src/demos/common/; a demo imports no other demo's folder." }] },
+      ],
+    },
+  },
 );

@@ -7,7 +7,7 @@ import { angle3, axisAngleMatrix4, degToRad, determinant3, length3, maxAbsDiff, 
 import type { Mat3, Mat4, Vec3 } from '../../math/index.ts';
 import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo, type Readout } from '../contract.ts';
-import { deg, degKeep, num, texNum, texVec, vecWords } from '../format.ts';
+import { deg, degKeep, num, texNum, texVec, vecWords } from '../common/format.ts';
 import { createPanel } from './panel.ts';
 import { SHOWN_TOLERANCE, notRotationWhy, printedMatrix4, type MisprintVerdict } from './terms.ts';
 

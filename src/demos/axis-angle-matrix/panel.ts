@@ -2,7 +2,7 @@
 // its value; choosing one shows the term with c, s and û substituted, which column it belongs to
 // (where i, j or k goes), and, for the two entries the paper misprinted, what the print would give.
 import type { DemoPanel, PanelTools } from '../contract.ts';
-import { num } from '../format.ts';
+import { num } from '../common/format.ts';
 import { h, keyboardScrollable } from '../../ui/dom.ts';
 import { renderTex } from '../../ui/tex.ts';
 import type { AxisAngleMatrixOutputs, AxisAngleMatrixParams } from './index.ts';

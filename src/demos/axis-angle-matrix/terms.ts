@@ -2,7 +2,7 @@
 // c, s and û substituted, and its value. Also the matrix exactly as the paper printed it (ERRATA 1),
 // so that the demo can show what the misprint would do.
 import type { Mat4, Vec3 } from '../../math/index.ts';
-import { num, texNum } from '../format.ts';
+import { num, texNum } from '../common/format.ts';
 
 type Comp = 0 | 1 | 2;
 const NAMES = ['x', 'y', 'z'] as const;

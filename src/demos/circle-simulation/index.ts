@@ -21,7 +21,7 @@ import {
 } from '../../math/index.ts';
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
-import { degKeep, num, numKeep, texMatrix, texNum, texQuat, texVec, vecWords } from '../format.ts';
+import { degKeep, num, numKeep, texMatrix, texNum, texQuat, texVec, vecWords } from '../common/format.ts';
 
 /** How far the paper's OpenGL camera stands back from the origin along +z (the model-view translation). */
 export const EYE_DISTANCE = 5;

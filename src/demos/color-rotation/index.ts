@@ -7,7 +7,7 @@ import './style.css';
 import { multiplyMat3, normalize3, type Mat3, type Vec3 } from '../../math/index.ts';
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
-import { deg, num, texMatrix, texNum, texQuat, texVec } from '../format.ts';
+import { deg, num, texMatrix, texNum, texQuat, texVec } from '../common/format.ts';
 import {
   centreColour,
   clip01,

@@ -3,7 +3,7 @@
 // the zero terms left out ("√2/2 + √2/2 i", not "0.707 + 0.707 i + 0 j + 0 k"). Used by the
 // step-by-step panels of rotate-vector, why-sandwich and matrix-form.
 import type { Quat, Vec3 } from '../../math/index.ts';
-import { num, texNum } from '../format.ts';
+import { num, texNum } from './format.ts';
 
 const EXACT: readonly { value: number; tex: string; words: string }[] = [
   { value: 0.5, tex: '\\tfrac{1}{2}', words: '1/2' },

@@ -1,6 +1,6 @@
 // Numbers, vectors and quaternions as words (for the live sentences) and as TeX (for the live
 // equations), shared by every demo so that all of them write numbers the same way.
-import type { Quat, Vec3 } from '../math/index.ts';
+import type { Quat, Vec3 } from '../../math/index.ts';
 
 /** A number for reading: up to `digits` decimals, a true minus sign, no "-0". */
 export function num(n: number, digits = 3): string {

@@ -3,7 +3,7 @@
 // link kept), so that "the axes are parallel" or "the law holds" is decided with no tolerance at all.
 // (2) Numbers written so that a non-zero one never reads as 0, and two different ones never read
 // alike. Used by the verdicts of composition, conjugate-norm-inverse, hamilton-product and triplet-modulus.
-import { num } from '../format.ts';
+import { num } from './format.ts';
 
 /** x = n / 10^scale exactly, for the decimal that String(x) writes. */
 export function decimal(x: number): { n: bigint; scale: number } {

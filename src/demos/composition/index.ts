@@ -24,7 +24,7 @@ import {
 } from '../../math/index.ts';
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
-import { deg, num, texQuat, texVec, vecWords } from '../format.ts';
+import { deg, num, texQuat, texVec, vecWords } from '../common/format.ts';
 import { log10Big, numSci, overCommonScale, sciFromLog10 } from '../common/numbers.ts';
 import { createPanel } from './panel.ts';
 

@@ -2,7 +2,7 @@
 // chosen, and where the aircraft's nose ends up.
 import { h } from '../../ui/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
-import { deg, vecWords } from '../format.ts';
+import { deg, vecWords } from '../common/format.ts';
 import type { CompositionOutputs, CompositionParams } from './index.ts';
 import './style.css';
 

@@ -4,7 +4,7 @@
 import { conjugate, inverse, multiply, norm, normSquared, vectorPart, length3, type Quat } from '../../math/index.ts';
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo, type Readout } from '../contract.ts';
-import { texQuat } from '../format.ts';
+import { texQuat } from '../common/format.ts';
 import { log10Big, numSci, overCommonScale, sciFromLog10, texNumSci, texSciFromLog10 } from '../common/numbers.ts';
 
 const params = [

@@ -19,7 +19,7 @@ import {
 } from '../../math/index.ts';
 import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
-import { num, texMatrix, texNum, vecWords } from '../format.ts';
+import { num, texMatrix, texNum, vecWords } from '../common/format.ts';
 
 const params = [
   basisAxis({ default: [0, 0, 1], help: 'The axis of the turn; normalised before use.' }),

@@ -32,8 +32,8 @@ import {
 } from '../../math/index.ts';
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
-import { num, texNum, texVec, vecWords } from '../format.ts';
-import { paperFormMatrix } from '../matrix-form/paper-matrix.ts';
+import { num, texNum, texVec, vecWords } from '../common/format.ts';
+import { paperFormMatrix } from '../common/paper-matrix.ts';
 import { createErrataPanel } from './panel.ts';
 import './style.css';
 

@@ -6,8 +6,8 @@
 import type { Mat3 } from '../../math/index.ts';
 import { h, keyboardScrollable } from '../../ui/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
-import { num, texNum, texQuat, texVec } from '../format.ts';
-import { texSlot, type TexSlot } from '../rotate-vector/panel-kit.ts';
+import { num, texNum, texQuat, texVec } from '../common/format.ts';
+import { texSlot, type TexSlot } from '../common/panel-kit.ts';
 import { PRINTED_SUM, PRINTED_TWENTY_SQUARED, type ItemId } from './data.ts';
 import type { ErrataOutputs, ErrataParams } from './index.ts';
 import { closureVerdict, exampleVerdict, matrixVerdict, term3Verdict, tripleVerdict, type MatrixItemId } from './words.ts';

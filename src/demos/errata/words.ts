@@ -4,7 +4,7 @@
 // in index.ts); when it does not, the words say why, from the factors of the difference, tested
 // exactly on the numbers as the reader set them (a zero component, equal components, β in degrees).
 import { cross, length3 } from '../../math/index.ts';
-import { deg, num, quatWords } from '../format.ts';
+import { deg, num, quatWords } from '../common/format.ts';
 import type { ErrataOutputs, ErrataParams } from './index.ts';
 
 export type MatrixItemId = 'eq1' | 'term1' | 'term2' | 'final';

@@ -9,7 +9,7 @@
 import { cross, dot3, normalize3, radToDeg, rotateVector, type EulerOrder, type Vec3 } from '../../math/index.ts';
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
-import { degKeep, numKeep, texNum, texQuat, vecWords } from '../format.ts';
+import { degKeep, numKeep, texNum, texQuat, vecWords } from '../common/format.ts';
 import { lockState, quatOf, ringAxes } from './angles.ts';
 import { createPanel } from './panel.ts';
 

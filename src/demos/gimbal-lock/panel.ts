@@ -6,7 +6,7 @@
 import type { EulerOrder } from '../../math/index.ts';
 import { h } from '../../ui/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
-import { num, numKeep } from '../format.ts';
+import { num, numKeep } from '../common/format.ts';
 import { lockSense, TURN_STEP, turnJump, type EulerAngles, type TurnJump, type WorldAxisName } from './angles.ts';
 import type { GimbalLockOutputs, GimbalLockParams } from './index.ts';
 import './style.css';

@@ -5,7 +5,7 @@ import './style.css';
 import { dot3, length3, multiply, scale3, sub, vectorPart, type Vec3 } from '../../math/index.ts';
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
-import { quatWords, texNum, texQuat, texVec, vecWords } from '../format.ts';
+import { quatWords, texNum, texQuat, texVec, vecWords } from '../common/format.ts';
 import { log10Big, numSci, overCommonScale, sciFromLog10, toNumber } from '../common/numbers.ts';
 import { createPanel } from './panel.ts';
 

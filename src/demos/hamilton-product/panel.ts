@@ -3,7 +3,7 @@
 import type { Quat, Vec3 } from '../../math/index.ts';
 import { multiply } from '../../math/index.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
-import { num, texNum, texQuat, texVec } from '../format.ts';
+import { num, texNum, texQuat, texVec } from '../common/format.ts';
 import { h, keyboardScrollable } from '../../ui/dom.ts';
 import { renderTex } from '../../ui/tex.ts';
 import type { HamiltonProductOutputs, HamiltonProductParams } from './index.ts';

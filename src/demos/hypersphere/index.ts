@@ -8,7 +8,7 @@
 import { degToRad, fromAxisAngle, length3, negate, normalize3, type Quat, type Vec3 } from '../../math/index.ts';
 import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
-import { deg, degKeep, numKeep, texNum, texQuat, texVec, vecWords } from '../format.ts';
+import { deg, degKeep, numKeep, texNum, texQuat, texVec, vecWords } from '../common/format.ts';
 import './style.css';
 
 const params = [

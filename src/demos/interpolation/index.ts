@@ -23,7 +23,7 @@ import {
 } from '../../math/index.ts';
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
-import { deg, num, numKeep, texNum, texQuat, vecWords } from '../format.ts';
+import { deg, num, numKeep, texNum, texQuat, vecWords } from '../common/format.ts';
 import { createPanel } from './panel.ts';
 
 export const METHODS = ['euler', 'nlerp', 'slerp'] as const;

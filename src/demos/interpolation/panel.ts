@@ -3,7 +3,7 @@
 // calls (createElementNS for the SVG), never from markup strings.
 import { h, keyboardScrollable, uid } from '../../ui/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
-import { num } from '../format.ts';
+import { num } from '../common/format.ts';
 import { arcNote, METHOD_NAMES, METHODS, SPEED_SAMPLES, speedOf, type InterpolationOutputs, type InterpolationParams, type Method } from './index.ts';
 import './style.css';
 

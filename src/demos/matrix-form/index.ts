@@ -23,9 +23,9 @@ import {
 } from '../../math/index.ts';
 import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
-import { degKeep, texNum, texQuat, texVec, vecWords } from '../format.ts';
+import { degKeep, texNum, texQuat, texVec, vecWords } from '../common/format.ts';
 import { createMatrixPanel } from './panel.ts';
-import { paperFormMatrix } from './paper-matrix.ts';
+import { paperFormMatrix } from '../common/paper-matrix.ts';
 
 const params = [
   basisAxis({ default: [0, 0, 1], help: 'The axis of the turn; normalised before use.' }),

@@ -4,8 +4,8 @@
 // in data-values, for checking against another library.
 import { h } from '../../ui/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
-import { num, texMatrix, texNum } from '../format.ts';
-import { texSlot } from '../rotate-vector/panel-kit.ts';
+import { num, texMatrix, texNum } from '../common/format.ts';
+import { texSlot } from '../common/panel-kit.ts';
 import type { MatrixFormOutputs, MatrixFormParams } from './index.ts';
 import './style.css';
 

@@ -6,7 +6,7 @@
 import { conjugate, degToRad, dot3, fromAxisAngle, length3, multiply, normalize3, pure, sandwich, scale3, sub3, type Vec3 } from '../../math/index.ts';
 import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
-import { deg, texNum, texQuat, texVec, vecWords } from '../format.ts';
+import { deg, texNum, texQuat, texVec, vecWords } from '../common/format.ts';
 import { createStepsPanel } from './steps.ts';
 
 const params = [

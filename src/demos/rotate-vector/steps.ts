@@ -6,10 +6,10 @@
 import { conjugate, cross, dot3, multiply, pure, scale3, type Quat, type Vec3 } from '../../math/index.ts';
 import { h } from '../../ui/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
-import { degKeep, vecWords } from '../format.ts';
-import { texExact, texQuatTerms, texVecTerms, wordsExact } from './exact.ts';
+import { degKeep, vecWords } from '../common/format.ts';
+import { texExact, texQuatTerms, texVecTerms, wordsExact } from '../common/exact.ts';
 import type { RotateVectorOutputs, RotateVectorParams } from './index.ts';
-import { stepItem, type StepContent } from './panel-kit.ts';
+import { stepItem, type StepContent } from '../common/panel-kit.ts';
 
 /** Vector terms added up in TeX: "\tfrac12 j + \tfrac12 k - \tfrac12 j + \tfrac12 k" (zero terms left out). */
 function sumOfTerms(vectors: readonly Vec3[]): string {

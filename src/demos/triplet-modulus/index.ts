@@ -6,7 +6,7 @@ import './style.css';
 import { multiply, normSquared, tripletModulus, tripletMultiply, type Quat, type Triplet } from '../../math/index.ts';
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo, type Readout } from '../contract.ts';
-import { quatWords, texNum } from '../format.ts';
+import { quatWords, texNum } from '../common/format.ts';
 import { log10Big, numSci, overCommonScale, sciFromLog10, texNumSci, texSciFromLog10, toNumber, twoNums } from '../common/numbers.ts';
 import { createPanel } from './panel.ts';
 

@@ -2,7 +2,7 @@
 // resolved by the rule in force), the terms collected unit by unit in the paper's order, and the two
 // sides of the modulus law with every square written out. Plain text, so it reads exactly as shown.
 import type { DemoPanel, PanelTools } from '../contract.ts';
-import { num } from '../format.ts';
+import { num } from '../common/format.ts';
 import { numSci } from '../common/numbers.ts';
 import { h, keyboardScrollable } from '../../ui/dom.ts';
 import { factors, lawSides, polyWords, verdictWords, type TripletModulusOutputs, type TripletModulusParams } from './index.ts';

@@ -39,7 +39,7 @@ import {
 } from '../../math/index.ts';
 import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
-import { deg, num, quatWords, texNum, texQuat, texVec, vecWords } from '../format.ts';
+import { deg, num, quatWords, texNum, texQuat, texVec, vecWords } from '../common/format.ts';
 import { createPanel } from './panel.ts';
 import './style.css';
 

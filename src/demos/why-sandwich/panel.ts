@@ -4,8 +4,8 @@
 import { add3, cross, scale3, type Quat, type Vec3 } from '../../math/index.ts';
 import { h, keyboardScrollable } from '../../ui/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
-import { stepItem, texSlot, type StepContent } from '../rotate-vector/panel-kit.ts';
-import { texExact, texQuatTerms, texTupleExact, texVecTerms } from '../rotate-vector/exact.ts';
+import { stepItem, texSlot, type StepContent } from '../common/panel-kit.ts';
+import { texExact, texQuatTerms, texTupleExact, texVecTerms } from '../common/exact.ts';
 import type { WhySandwichOutputs, WhySandwichParams } from './index.ts';
 import { powerTex, PRODUCTS, realWords, scaleWords, type ProductId } from './products.ts';
 

@@ -4,7 +4,7 @@
 // "stretches", and the number words, which never show 0 or 1 for a number that is not (more
 // decimals, or powers of ten, down to numbers below a double's range given by their log10).
 import { sciFromLog10 } from '../common/numbers.ts';
-import { num } from '../format.ts';
+import { num } from '../common/format.ts';
 
 export type Factor = 'Q' | 'v' | 'R' | 'Q*' | 'Q⁻¹';
 

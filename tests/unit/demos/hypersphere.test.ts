@@ -5,7 +5,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { Quaternion, Vector3 } from 'three';
 import demo, { compute, projectedDistance, stereographic, type HypersphereParams } from '../../../src/demos/hypersphere/index.ts';
-import { numKeep } from '../../../src/demos/format.ts';
+import { numKeep } from '../../../src/demos/common/format.ts';
 import { defaults } from '../../../src/params/schema.ts';
 
 const base = defaults(demo.params) as HypersphereParams;

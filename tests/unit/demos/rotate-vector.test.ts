@@ -7,7 +7,7 @@ import { Quaternion, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import demo, { compute, type RotateVectorParams } from '../../../src/demos/rotate-vector/index.ts';
 import { stepsFor } from '../../../src/demos/rotate-vector/steps.ts';
-import { texExact, texQuatTerms, wordsExact } from '../../../src/demos/rotate-vector/exact.ts';
+import { texExact, texQuatTerms, wordsExact } from '../../../src/demos/common/exact.ts';
 import { defaults } from '../../../src/params/schema.ts';
 
 const base = defaults(demo.params) as RotateVectorParams;
