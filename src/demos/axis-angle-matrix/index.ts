@@ -9,7 +9,7 @@ import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo, type Readout } from '../contract.ts';
 import { deg, degKeep, num, texNum, texVec, vecWords } from '../common/format.ts';
 import { createPanel } from './panel.ts';
-import { SHOWN_TOLERANCE, notRotationWhy, printedMatrix4, type MisprintVerdict } from './terms.ts';
+import { SHOWN_TOLERANCE, notRotationWhy, printedMatrix4, type MisprintVerdict } from '../common/eq1.ts';
 
 const params = [
   basisAxis({ default: [2, 3, 6], help: 'The axis of glRotated; any non-zero vector, normalised to û before use.', morePresets: [{ label: '(2, 3, 6)', value: [2, 3, 6] }] }),
@@ -58,7 +58,7 @@ function orthogonalityError(m: Mat3): number {
 
 /**
  * Why the whole printed matrix is exactly right here, or null. Both misprinted entries vanish exactly
- * when c = 1, or when û = ±i, ±j, ±k or ±(1, 1, 1)/√3 (terms.ts derives it); the axis is tested as the
+ * when c = 1, or when û = ±i, ±j, ±k or ±(1, 1, 1)/√3 (common/eq1.ts derives it); the axis is tested as the
  * reader set it (normalising keeps its zeros and equal components).
  */
 export function exactAgreement(axis: Vec3, angleDeg: number): string | null {

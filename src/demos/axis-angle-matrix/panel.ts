@@ -17,7 +17,7 @@ import {
   ruleValue,
   type EntryRule,
   type MisprintedEntry,
-} from './terms.ts';
+} from '../common/eq1.ts';
 
 export const CELL_KEY = 'cell';
 const UNITS = ['i', 'j', 'k'] as const;
@@ -127,7 +127,7 @@ export function createPanel(tools: PanelTools<AxisAngleMatrixParams>): DemoPanel
       const entry = selected as MisprintedEntry;
       const eq = h('span');
       renderTex(eq, `${ruleTex(wrong)} = ${ruleSubstitutedTex(wrong, u, o.c, o.s)}`);
-      // Printed − correct, entry-wise (the formula of terms.ts equals it).
+      // Printed − correct, entry-wise (the formula of common/eq1.ts equals it).
       const difference = ruleValue(wrong, u, o.c, o.s) - ruleValue(rule, u, o.c, o.s);
       const gapEq = keyboardScrollable(h('div', { class: 'aam-eq' }));
       renderTex(gapEq, `P_{${row + 1}${col + 1}} - R_{${row + 1}${col + 1}} = ${MISPRINT[entry].tex} = ${misprintSubstitutedTex(entry, u, o.c, difference)}`);

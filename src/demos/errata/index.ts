@@ -33,6 +33,7 @@ import {
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
 import { num, texNum, texVec, vecWords } from '../common/format.ts';
+import { printedMatrix4 } from '../common/eq1.ts';
 import { paperFormMatrix } from '../common/paper-matrix.ts';
 import { createErrataPanel } from './panel.ts';
 import './style.css';
@@ -109,15 +110,8 @@ export type ErrataParams = ParamsOf<typeof params>;
 
 /** Eq. 1's 3×3 part exactly as printed: the third row has u_x u_y − s u_y and u_x u_z + s u_x. */
 export function printedEq1(u: Vec3, beta: number): Mat3 {
-  const [x, y, z] = u;
-  const c = Math.cos(beta);
-  const s = Math.sin(beta);
-  const t = 1 - c;
-  return [
-    c + t * x * x, t * y * x - s * z, t * z * x + s * y,
-    t * x * y + s * z, c + t * y * y, t * z * y - s * x,
-    t * x * y - s * y, t * x * z + s * x, c + t * z * z,
-  ];
+  const m = printedMatrix4(u, Math.cos(beta), Math.sin(beta));
+  return [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]];
 }
 
 /** §5's first term matrix as printed: (2q0² − 1) on the diagonal and, by a slip, in row 1, column 3. */

@@ -12,7 +12,7 @@ import {
   entryVerdictWords,
   ruleSubstitutedTex,
   ruleValue,
-} from '../../../src/demos/axis-angle-matrix/terms.ts';
+} from '../../../src/demos/common/eq1.ts';
 
 /** Row-major 4×4 of a turn by `deg` about `axis`, from three.js (elements are column-major). */
 function threeMatrix(axis: [number, number, number], deg: number): number[] {

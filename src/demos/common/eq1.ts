@@ -1,8 +1,8 @@
 // The sixteen entries of eq. 1, each as the term that produces it: its symbolic form, the same with
 // c, s and û substituted, and its value. Also the matrix exactly as the paper printed it (ERRATA 1),
-// so that the demo can show what the misprint would do.
+// the one source of it for axis-angle-matrix (which draws what the misprint does) and errata.
 import type { Mat4, Vec3 } from '../../math/index.ts';
-import { num, texNum } from '../common/format.ts';
+import { num, texNum } from './format.ts';
 
 type Comp = 0 | 1 | 2;
 const NAMES = ['x', 'y', 'z'] as const;
