@@ -3,6 +3,15 @@ import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
 import globals from 'globals';
 
+const NO_HOST = {
+  regex: '^(\\.\\./)+(ui|pages)/',
+  message: 'A demo imports nothing from the host (src/ui) or the pages; DOM helpers are in src/dom, the typesetter in src/tex.',
+};
+const NO_OTHER_DEMO = {
+  regex: '^\\.\\./(?!common/|\\.\\./)[^/]+/',
+  message: "Move what demos share to src/demos/common/; a demo imports no other demo's folder.",
+};
+
 export default tseslint.config(
   { ignores: ['dist/**', 'dist-*/**', 'node_modules/**', 'test-results/**', 'test-results-*/**', 'playwright-report/**', '.cache/**'] },
   js.configs.recommended,
@@ -20,22 +29,36 @@ export default tseslint.config(
       ],
     },
   },
+  // The layers import downwards only (docs/architecture.md): pages → ui → demos → stage, params → math;
+  // dom and tex sit under ui and the demos' panels and import no layer of the site.
   {
     files: ['src/math/**/*.ts'],
     rules: {
-      'no-restricted-imports': ['error', { patterns: ['three', 'three/*', '../stage/*', '../ui/*'] }],
+      'no-restricted-imports': ['error', { patterns: ['three', 'three/*', '../*', '!../math/*'] }],
       'no-restricted-globals': ['error', 'document', 'window'],
     },
   },
   {
-    // A demo imports no other demo's folder: what two demos share lives in src/demos/common/.
-    files: ['src/demos/*/*.ts'],
-    ignores: ['src/demos/common/**'],
+    files: ['src/dom/**/*.ts', 'src/tex/**/*.ts'],
+    rules: { 'no-restricted-imports': ['error', { patterns: [{ regex: '^\\.\\./(?!dom/|tex/)', message: 'dom and tex are the lowest UI layer: they import no other folder of the site.' }] }] },
+  },
+  {
+    files: ['src/params/**/*.ts', 'src/stage/**/*.ts'],
     rules: {
       'no-restricted-imports': [
         'error',
-        { patterns: [{ regex: '^\\.\\./(?!common/|\\.\\./)[^/]+/', message: "Move what demos share to src/demos/common/; a demo imports no other demo's folder." }] },
+        { patterns: [{ regex: '^(\\.\\./)+(ui|demos|pages)/', message: 'params and stage sit below the demos and the host: they import neither.' }] },
       ],
     },
+  },
+  // A demo imports nothing from the host (src/ui) or the pages (DOM helpers are in src/dom, the typesetter in
+  // src/tex), and no other demo's folder: what two demos share lives in src/demos/common/.
+  {
+    files: ['src/demos/*.ts'],
+    rules: { 'no-restricted-imports': ['error', { patterns: [NO_HOST] }] },
+  },
+  {
+    files: ['src/demos/*/*.ts'],
+    rules: { 'no-restricted-imports': ['error', { patterns: [NO_HOST, NO_OTHER_DEMO] }] },
   },
 );

@@ -1,13 +1,13 @@
 // Build-time prerendering for the HTML pages, as a Vite plugin: expands
 //   <!-- include article/s4-rotation.html -->   (a file under src/)
-// and typesets TeX as MathML with the site's own typesetter (src/ui/tex.ts, the one the live
+// and typesets TeX as MathML with the site's own typesetter (src/tex/index.ts, the one the live
 // equations use), so that the article reads, equations included, before any script:
 //   \( … \) inline,   \[ … \] display (wrapped in a box that scrolls sideways on narrow screens,
 //   with its \tag{n} number beside it). Inside TeX, write &lt; &gt; &amp; for < > &.
 import { readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import type { Plugin } from 'vite';
-import { parseTex, toMarkup } from '../src/ui/tex.ts';
+import { parseTex, toMarkup } from '../src/tex/index.ts';
 
 const INCLUDE = /<!--\s*include\s+([\w./-]+)\s*-->/g;
 

@@ -1,6 +1,6 @@
 #!/bin/sh
 # Makes src/styles/fonts/qe-math.woff2, the site's math font: the characters its typesetter
-# (src/ui/tex.ts) writes, cut from Latin Modern Math 1.959 (GUST Font License, see
+# (src/tex/) writes, cut from Latin Modern Math 1.959 (GUST Font License, see
 # src/styles/fonts/README.md), with its MATH table (script, fraction and radical placement,
 # stretchy glyph variants), renamed "QE Math" as the licence asks of modified versions.
 # Run by hand when the typesetter gains characters (tests/unit/math-font.test.ts says which are

@@ -8,7 +8,7 @@ import type { DemoView } from '../stage/view.ts';
 export type OutputValue = number | string | boolean | readonly number[] | null;
 export type Outputs = Record<string, OutputValue>;
 
-/** One line of the live readout: TeX (typeset as MathML by src/ui/tex.ts) or plain text. */
+/** One line of the live readout: TeX (typeset as MathML by src/tex/index.ts) or plain text. */
 export type Readout =
   | { readonly label: string; readonly tex: string; readonly display?: boolean }
   | { readonly label: string; readonly text: string };

@@ -1,6 +1,6 @@
 // The article's entry: the text and its equations are already in the HTML; this small script only
 // mounts each demo when it comes near the viewport (three.js and the demo's code load then).
-import { keyboardScrollable } from '../ui/dom.ts';
+import { keyboardScrollable } from '../dom/dom.ts';
 
 const figures = [...document.querySelectorAll<HTMLElement>('figure.demo[data-demo]')];
 const search = new URLSearchParams(location.search);

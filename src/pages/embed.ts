@@ -1,6 +1,6 @@
 // The embed page: one demo alone, filling its frame (embed.html?demo=<id>&<param>=<value>…).
 // An unknown or missing id lists the demos there are, as links.
-import { h } from '../ui/dom.ts';
+import { h } from '../dom/dom.ts';
 import { attachEmbedApi, readParentOrigin } from './embed-api.ts';
 import { DEMO_IDS, isDemoId, loadAllDemos, mountById } from './mount.ts';
 

@@ -4,7 +4,7 @@
 import type { AnyDemo, AnyParams } from '../demos/contract.ts';
 import { loadAllDemos } from '../demos/registry.ts';
 import { defaults, formatNumber, serialize, type ParamSpec } from '../params/schema.ts';
-import { h } from '../ui/dom.ts';
+import { h } from '../dom/dom.ts';
 import { embedSnippet } from '../ui/embed-dialog.ts';
 import { linkFor } from '../ui/links.ts';
 

@@ -19,7 +19,7 @@ import {
   type ToggleSpec,
   type VectorSpec,
 } from '../params/schema.ts';
-import { h } from './dom.ts';
+import { h } from '../dom/dom.ts';
 
 export interface ControlEvents {
   /** A valid new value from the reader. */

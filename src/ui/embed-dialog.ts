@@ -2,7 +2,7 @@
 // button and a live preview (the snippet itself, in a frame). The snippet's address is the embed
 // page beside the page the reader is on, so it works wherever the site is hosted.
 import type { AnyDemo, AnyParams } from '../demos/contract.ts';
-import { h, uid } from './dom.ts';
+import { h, uid } from '../dom/dom.ts';
 import { linkFor } from './links.ts';
 
 export const EMBED_SIZES = [

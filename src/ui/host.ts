@@ -8,7 +8,7 @@ import { createStore, type ChangeSource } from '../params/store.ts';
 import { readUrlParams } from '../params/url.ts';
 import { buildControls } from './controls.ts';
 import { linkFor, urlPrefix } from './links.ts';
-import { claimStem, debounce, h, perFrame } from './dom.ts';
+import { claimStem, debounce, h, perFrame } from '../dom/dom.ts';
 import { createLocalState } from './local-state.ts';
 import { buildReadouts } from './readouts.ts';
 import { mountView, type MountedView } from './view-host.ts';

@@ -1,8 +1,8 @@
 // Live readouts: a demo's numbers and live equations (TeX typeset as MathML by ./tex.ts). The host
 // calls update() at most once per animation frame; an unchanged line is not typeset again.
 import type { Readout } from '../demos/contract.ts';
-import { h, keyboardScrollable } from './dom.ts';
-import { renderTex } from './tex.ts';
+import { h, keyboardScrollable } from '../dom/dom.ts';
+import { renderTex } from '../tex/index.ts';
 
 export interface ReadoutPanel {
   readonly element: HTMLElement;

@@ -3,7 +3,7 @@
 // the colour scheme changes. Loads three.js (with the stage) only when a demo needs it.
 import type { AnyDemo, AnyParams, LocalState, Outputs } from '../demos/contract.ts';
 import type { DemoView } from '../stage/view.ts';
-import { h, prefersReducedMotion } from './dom.ts';
+import { h, prefersReducedMotion } from '../dom/dom.ts';
 
 export interface MountedView {
   update(params: Readonly<AnyParams>, outputs: Readonly<Outputs>, words: string): void;

@@ -8,7 +8,7 @@ import { describe, expect, it } from 'vitest';
 import { expandIncludes, replaceTex } from '../../scripts/prerender.ts';
 import { loadAllDemos } from '../../src/demos/registry.ts';
 import { defaults, type ParamValue } from '../../src/params/schema.ts';
-import { parseTex, type MathNode } from '../../src/ui/tex.ts';
+import { parseTex, type MathNode } from '../../src/tex/index.ts';
 
 /** The code points of a WOFF2 font's cmap (format 4 and 12 subtables). */
 function woff2CodePoints(file: Buffer): Set<number> {

@@ -1,4 +1,4 @@
-// The site's typesetter (src/ui/tex.ts): the MathML it builds for each construct, its markup, its
+// The site's typesetter (src/tex/index.ts): the MathML it builds for each construct, its markup, its
 // errors for TeX outside the subset, and proof that the subset covers what the article and every
 // demo write (the demos over the defaults, the presets and random valid parameters).
 import fc from 'fast-check';
@@ -7,7 +7,7 @@ import type { AnyDemo } from '../../src/demos/contract.ts';
 import { loadAllDemos } from '../../src/demos/registry.ts';
 import { defaults, type ParamSpec, type ParamValue } from '../../src/params/schema.ts';
 import { expandIncludes, typesetTex } from '../../scripts/prerender.ts';
-import { parseTex, toMarkup, type MathNode } from '../../src/ui/tex.ts';
+import { parseTex, toMarkup, type MathNode } from '../../src/tex/index.ts';
 
 /** A compact text form of a tree: tag(children), text in quotes, attributes in brackets. */
 function show(node: MathNode | string): string {

@@ -3,8 +3,8 @@
 // (where i, j or k goes), and, for the two entries the paper misprinted, what the print would give.
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import { num } from '../common/format.ts';
-import { h, keyboardScrollable } from '../../ui/dom.ts';
-import { renderTex } from '../../ui/tex.ts';
+import { h, keyboardScrollable } from '../../dom/dom.ts';
+import { renderTex } from '../../tex/index.ts';
 import type { AxisAngleMatrixOutputs, AxisAngleMatrixParams } from './index.ts';
 import {
   MISPRINT,

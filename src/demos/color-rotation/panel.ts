@@ -1,6 +1,6 @@
 // The file picker of color-rotation: the reader's own image, decoded in the browser (never sent
 // anywhere) and handed to the view through the mount's LocalState, not through the URL.
-import { h, uid } from '../../ui/dom.ts';
+import { h, uid } from '../../dom/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import type { RgbaImage } from './images.ts';
 import type { ColorRotationOutputs, ColorRotationParams } from './index.ts';

@@ -1,9 +1,9 @@
 // Small pieces for the derivation panels of part 2 (rotate-vector, why-sandwich, matrix-form,
 // errata): a TeX slot that typesets only when its text changes, and a list of derivation steps
-// whose lines are TeX. DOM is built with h(); ui/tex.ts writes the typeset MathML.
+// whose lines are TeX. DOM is built with h(); src/tex writes the typeset MathML.
 import './panel-kit.css';
-import { h, keyboardScrollable } from '../../ui/dom.ts';
-import { renderTex } from '../../ui/tex.ts';
+import { h, keyboardScrollable } from '../../dom/dom.ts';
+import { renderTex } from '../../tex/index.ts';
 
 export interface TexSlot {
   readonly element: HTMLElement;

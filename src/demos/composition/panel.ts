@@ -1,6 +1,6 @@
 // The composition panel: a table that reads each product as two turns in order, for the frame
 // chosen, and where the aircraft's nose ends up.
-import { h } from '../../ui/dom.ts';
+import { h } from '../../dom/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import { deg, vecWords } from '../common/format.ts';
 import type { CompositionOutputs, CompositionParams } from './index.ts';

@@ -4,7 +4,7 @@
 // (§4's worked example and §6's table number do not take the reader's numbers: their cards show
 // the fixed values). The numeric matrices carry their entries at full precision in data-values.
 import type { Mat3 } from '../../math/index.ts';
-import { h, keyboardScrollable } from '../../ui/dom.ts';
+import { h, keyboardScrollable } from '../../dom/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import { num, texNum, texQuat, texVec } from '../common/format.ts';
 import { texSlot, type TexSlot } from '../common/panel-kit.ts';

@@ -4,7 +4,7 @@
 // params, so the link keeps the state and both panes always show the same orientation. The note
 // under the buttons says how far each angle moved (turnJump, in angles.ts).
 import type { EulerOrder } from '../../math/index.ts';
-import { h } from '../../ui/dom.ts';
+import { h } from '../../dom/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import { num, numKeep } from '../common/format.ts';
 import { lockSense, TURN_STEP, turnJump, type EulerAngles, type TurnJump, type WorldAxisName } from './angles.ts';

@@ -4,8 +4,8 @@ import type { Quat, Vec3 } from '../../math/index.ts';
 import { multiply } from '../../math/index.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import { num, texNum, texQuat, texVec } from '../common/format.ts';
-import { h, keyboardScrollable } from '../../ui/dom.ts';
-import { renderTex } from '../../ui/tex.ts';
+import { h, keyboardScrollable } from '../../dom/dom.ts';
+import { renderTex } from '../../tex/index.ts';
 import type { HamiltonProductOutputs, HamiltonProductParams } from './index.ts';
 
 const UNITS = ['', 'i', 'j', 'k'];

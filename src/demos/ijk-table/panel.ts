@@ -1,7 +1,7 @@
 // The table of eq. 4 as buttons (row × column, the row on the left), and the cycle i → j → k → i
 // drawn as a small diagram: with the arrows the product is +, against them −.
 import type { DemoPanel, PanelTools } from '../contract.ts';
-import { h } from '../../ui/dom.ts';
+import { h } from '../../dom/dom.ts';
 import { UNITS, unitProduct, unitText, type IjkTableOutputs, type IjkTableParams, type Unit } from './index.ts';
 
 const SVG = 'http://www.w3.org/2000/svg';

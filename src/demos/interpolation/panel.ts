@@ -1,7 +1,7 @@
 // The interpolation panel: a plot of angular speed (degrees of turn per unit of t) against t for the
 // three methods, with a marker at the current t, and a table of the same numbers. Built with DOM
 // calls (createElementNS for the SVG), never from markup strings.
-import { h, keyboardScrollable, uid } from '../../ui/dom.ts';
+import { h, keyboardScrollable, uid } from '../../dom/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import { num } from '../common/format.ts';
 import { arcNote, METHOD_NAMES, METHODS, SPEED_SAMPLES, speedOf, type InterpolationOutputs, type InterpolationParams, type Method } from './index.ts';

@@ -2,7 +2,7 @@
 // for the same axis and angle, their largest difference, and the transpose (Q* v Q, the turn by −θ), with
 // w = M v written out for the matrix in use. Each matrix also carries its entries at full precision
 // in data-values, for checking against another library.
-import { h } from '../../ui/dom.ts';
+import { h } from '../../dom/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import { num, texMatrix, texNum } from '../common/format.ts';
 import { texSlot } from '../common/panel-kit.ts';

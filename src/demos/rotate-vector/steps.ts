@@ -4,7 +4,7 @@
 // (u = i, the paper's angle α = 45°, v = j), written exactly (√2/2), with the slips of the printed
 // lines corrected.
 import { conjugate, cross, dot3, multiply, pure, scale3, type Quat, type Vec3 } from '../../math/index.ts';
-import { h } from '../../ui/dom.ts';
+import { h } from '../../dom/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import { degKeep, vecWords } from '../common/format.ts';
 import { texExact, texQuatTerms, texVecTerms, wordsExact } from '../common/exact.ts';

@@ -4,7 +4,7 @@
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import { num } from '../common/format.ts';
 import { numSci } from '../common/numbers.ts';
-import { h, keyboardScrollable } from '../../ui/dom.ts';
+import { h, keyboardScrollable } from '../../dom/dom.ts';
 import { factors, lawSides, polyWords, verdictWords, type TripletModulusOutputs, type TripletModulusParams } from './index.ts';
 import { expand, UNIT_NAMES, type Rule, type Term } from './terms.ts';
 

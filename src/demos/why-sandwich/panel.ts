@@ -2,7 +2,7 @@
 // it is not zero, and §3's derivation run with the reader's numbers, the step that concerns the
 // chosen product marked.
 import { add3, cross, scale3, type Quat, type Vec3 } from '../../math/index.ts';
-import { h, keyboardScrollable } from '../../ui/dom.ts';
+import { h, keyboardScrollable } from '../../dom/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import { stepItem, texSlot, type StepContent } from '../common/panel-kit.ts';
 import { texExact, texQuatTerms, texTupleExact, texVecTerms } from '../common/exact.ts';
