@@ -1,0 +1,34 @@
+// A MathML tree → markup (for pages written at build time, by scripts/prerender.ts) or → DOM
+// elements (for the live readouts, built with createElementNS, never from markup).
+
+import { parseTex } from './parse.ts';
+import type { MathNode } from './tree.ts';
+
+const ESCAPES: Record<string, string> = { '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' };
+const escape = (s: string): string => s.replace(/[&<>"]/g, (c) => ESCAPES[c]!);
+
+/** The tree as MathML markup, for pages written at build time (every text and value escaped). */
+export function toMarkup(node: MathNode | string): string {
+  if (typeof node === 'string') return escape(node);
+  const attrs = Object.entries(node.attrs ?? {})
+    .map(([k, v]) => ` ${k}="${escape(v)}"`)
+    .join('');
+  return `<${node.tag}${attrs}>${node.children.map(toMarkup).join('')}</${node.tag}>`;
+}
+
+function build(node: MathNode | string): Node {
+  if (typeof node === 'string') return document.createTextNode(node);
+  const element = document.createElementNS('http://www.w3.org/1998/Math/MathML', node.tag);
+  for (const [k, v] of Object.entries(node.attrs ?? {})) element.setAttribute(k, v);
+  for (const child of node.children) element.append(build(child));
+  return element;
+}
+
+/** Typesets `tex` into `target`, replacing what was there. */
+export function renderTex(target: Element, tex: string, display = false): void {
+  const { root, errors } = parseTex(tex, display);
+  // A demo wrote TeX outside the subset: a bug, said once on the console (which every browser test
+  // watches), and shown in place as an <merror>.
+  if (errors.length) console.warn(`tex: ${errors.join('; ')} in ${JSON.stringify(tex)}`);
+  target.replaceChildren(build(root));
+}
