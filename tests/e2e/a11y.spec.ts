@@ -3,7 +3,7 @@
 // reaches and changes a demo; canvases have text alternatives; phones get no sideways scroll,
 // 44-pixel controls, equations that scroll in their own box, and a swipe over a demo scrolls.
 import type { Page } from '@playwright/test';
-import { axe, DEMO_IDS, expect, expectInsideSections, mountAll, settle, strictPolicy, test, waitForPane } from './fixtures.ts';
+import { axe, DEMO_IDS, expect, expectInsideSections, mountAll, settle, strictPolicy, test, waitForPane } from './fixtures/index.ts';
 
 /** axe on the page as it is, in the light scheme, and its colours again in the dark one. */
 async function axeBothSchemes(page: Page, what: string): Promise<void> {

@@ -6,13 +6,12 @@
 // hosts. Budgets: JavaScript before the text and first equation ≤ 40 KB gzipped; all JavaScript of
 // the article ≤ 250 KB; the whole article as first loaded ≤ 500 KB (gzipped).
 import { readFileSync } from 'node:fs';
-import { join, resolve } from 'node:path';
+import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { axe, contexts, countOnScreen, expect, expectInsideSections, hexToRgb, panesOnScreen, projectInTest, scrollThrough, strictPolicy, test, waitForPane, waitForQuiet } from './fixtures.ts';
+import { axe, contexts, countOnScreen, DIST, expect, expectInsideSections, hexToRgb, panesOnScreen, projectInTest, scrollThrough, strictPolicy, test, waitForPane, waitForQuiet } from './fixtures/index.ts';
 
-const DIST = resolve(process.env.E2E_DIST ?? 'dist');
 const KB = 1000;
 const gz = (buf: Buffer | string): number => gzipSync(buf, { level: 9 }).length;
 const kb = (n: number): string => `${(n / KB).toFixed(1)} KB`;

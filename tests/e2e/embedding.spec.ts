@@ -2,12 +2,11 @@
 // from disk, and a sub-folder. Every page under a strict Content-Security-Policy, with no request to
 // other hosts: budgets.spec.ts (the article) and a11y.spec.ts (every other page).
 import { existsSync } from 'node:fs';
-import { resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import type { Frame, Page } from '@playwright/test';
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countOnScreen, expect, hexToRgb, projectInTest, settle, subfolderBase, test, waitForPane } from './fixtures.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, SINGLE_FILE, subfolderBase, test, waitForPane } from './fixtures/index.ts';
 
 const ORANGE = hexToRgb(LIGHT.output);
 const PREFIX = 'quaternion-explainer:';
@@ -184,7 +183,7 @@ test('the embed dialog gives a snippet that shows the same state in a page of it
 });
 
 test('the single file opened from disk renders a demo and a slider changes it', async ({ page }) => {
-  const file = resolve('dist-single/quaternions.html');
+  const file = SINGLE_FILE;
   expect(existsSync(file), 'npm run build:single first').toBe(true);
   await page.goto(`${pathToFileURL(file).href}?demo=rotate-vector`);
   await waitForPane(page, 'rotate-vector/main');

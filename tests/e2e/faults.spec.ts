@@ -4,8 +4,7 @@ import { chromium, type Page } from '@playwright/test';
 import fc from 'fast-check';
 import { CHROMIUM_FLAGS, findChromium } from '../../scripts/browser.mjs';
 import { isValid, type Schema } from '../../src/params/schema.ts';
-import { decodePng } from './png.ts';
-import { DEMO_IDS, expect, mountAll, panesOnScreen, settle, test, waitForQuiet } from './fixtures.ts';
+import { decodePng, DEMO_IDS, expect, mountAll, panesOnScreen, settle, test, waitForQuiet } from './fixtures/index.ts';
 
 const PREFIX = 'quaternion-explainer:';
 

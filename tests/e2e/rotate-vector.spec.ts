@@ -1,8 +1,10 @@
 // rotate-vector on the built site: the drawn tip of w is where three.js's own rotation and the
-// view's camera put it, for settings made through the URL and through the real slider.
+// view's camera put it, for settings made through the URL and through the real slider; the paper's
+// encoding switch (the slider as the paper's angle α, a turn by θ = 2α) and the step-through of §4's
+// algebra, driven by the real buttons.
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures/index.ts';
 
 const ORANGE = hexToRgb(LIGHT.output);
 const KEY = 'rotate-vector/main';
@@ -19,9 +21,14 @@ function headPoint(w: Vector3): Vector3 {
   return w.clone().multiplyScalar(1 - 0.09 / w.length());
 }
 
-async function expectTipAt(page: import('@playwright/test').Page, w: Vector3, what: string): Promise<void> {
+/** Where w's head is on screen, and how many orange pixels are drawn around it. */
+async function tipHits(page: import('@playwright/test').Page, w: Vector3): Promise<{ at: { x: number; y: number }; hits: number }> {
   const at = await projectInTest(page, KEY, headPoint(w));
-  const hits = await countOnScreen(page, at, ORANGE, 1, 45);
+  return { at, hits: await countOnScreen(page, at, ORANGE, 1, 45) };
+}
+
+async function expectTipAt(page: import('@playwright/test').Page, w: Vector3, what: string): Promise<void> {
+  const { at, hits } = await tipHits(page, w);
   expect(hits, `${what}: orange pixels of w's head around (${at.x.toFixed(1)}, ${at.y.toFixed(1)})`).toBeGreaterThanOrEqual(5);
 }
 
@@ -123,5 +130,51 @@ test.describe('rotate-vector', () => {
     await page.goto(link);
     await waitForPane(page, KEY);
     await expect(page.locator('#demo-rotate-vector .demo-summary')).toHaveText('j rotated 45° about k gives (−0.707, 0.707, 0).');
+  });
+
+  test("the paper's encoding: the slider is α in Q = cos α + u sin α, and the turn is θ = 2α", async ({ page }) => {
+    await page.goto('embed.html?demo=rotate-vector&axis=0,0,1&v=1,0,0.5');
+    await waitForPane(page, KEY);
+    await page.getByRole('radio', { name: /the paper's/ }).check();
+    await page.getByRole('slider', { name: "Angle θ (α in the paper's encoding)" }).fill('30');
+    await settle(page);
+    await expect(page.locator('.demo-summary')).toHaveText('(1, 0, 0.5) rotated 60° about k gives (0.5, 0.866, 0.5).');
+    const w = new Vector3(1, 0, 0.5).applyQuaternion(new Quaternion().setFromAxisAngle(new Vector3(0, 0, 1), Math.PI / 3));
+    expect((await tipHits(page, w)).hits, 'w after a 60° turn').toBeGreaterThanOrEqual(5);
+    // The paper's Q for α = 30°: cos 30° + k sin 30°, and the turn θ = 2α = 60°.
+    await expect(page.locator('.demo-readouts')).toContainText('The turn');
+    await expect(page.locator('.readout', { hasText: 'The turn' }).locator('annotation')).toHaveText('\\theta = 2\\alpha = 60^\\circ');
+  });
+
+  test("the step-through of the paper's example, one step at a time and all at once", async ({ page }) => {
+    await page.goto('index.html#demo-rotate-vector');
+    const figure = page.locator('#demo-rotate-vector');
+    await waitForPane(page, KEY);
+    await figure.getByRole('button', { name: "The paper's example" }).click();
+    await expect(figure.locator('.demo-summary')).toHaveText('j rotated 90° about i gives k.');
+    const steps = figure.locator('.rv-steps .pk-step');
+    const status = figure.locator('.rv-step-status');
+    await expect(status).toHaveText('Step 1 of 6');
+    await expect(figure.getByRole('button', { name: 'Previous step' })).toBeDisabled();
+    await expect(steps.nth(0)).toBeVisible();
+    await expect(steps.nth(1)).toBeHidden();
+    expect(await steps.nth(0).locator('annotation').nth(1).textContent()).toBe(
+      'Q = \\tfrac{\\sqrt{2}}{2} + \\tfrac{\\sqrt{2}}{2}\\,i,\\qquad Q^{*} = \\tfrac{\\sqrt{2}}{2} - \\tfrac{\\sqrt{2}}{2}\\,i',
+    );
+    const next = figure.getByRole('button', { name: 'Next step' });
+    for (let i = 0; i < 5; i++) await next.click();
+    await expect(status).toHaveText('Step 6 of 6');
+    await expect(next).toBeDisabled();
+    await expect(steps.nth(5)).toBeVisible();
+    expect(await steps.nth(5).locator('annotation').first().textContent()).toBe(
+      'Q\\,v\\,Q^{*} = \\tfrac{1}{2}\\,j + \\tfrac{1}{2}\\,k - \\tfrac{1}{2}\\,j + \\tfrac{1}{2}\\,k = k',
+    );
+    // Q* v Q (the real radio button): the last line now ends at −k, the clockwise turn.
+    await figure.getByRole('radio', { name: /Q\* v Q/ }).check();
+    await expect(steps.nth(5)).toContainText('clockwise');
+    await expect(steps.nth(5).locator('annotation').first()).toHaveText(/= -k$/);
+    await figure.getByRole('button', { name: 'Show all steps' }).click();
+    await expect(status).toHaveText('All 6 steps');
+    for (let i = 0; i < 6; i++) await expect(steps.nth(i)).toBeVisible();
   });
 });

@@ -1046,7 +1046,7 @@ const NOT_COMPUTED: readonly { says: string; why: string }[] = [
   { says: 'That is why the preset “120° about (1, 1, 1)” above does not show it.', why: 'a preset’s parameters; the verdict is the claim before it' },
   { says: 'The preset “The misprint at work” (120° about (1, −1, 1))', why: 'a preset’s parameters; what it shows is the claim after it' },
   { says: 'About z the point went round the full 360^\\circ.', why: 'what the paper reports seeing' },
-  { says: 'to within one step of 1/255 on every pixel', why: 'the tolerance of the browser test that checks it (tests/e2e/part3-color-rotation.spec.ts)' },
+  { says: 'to within one step of 1/255 on every pixel', why: 'the tolerance of the browser test that checks it (tests/e2e/color-rotation.spec.ts)' },
   { says: 'Set the pitch to 90°, or press Locked: pitch −90°.', why: 'an instruction; the lock at ±90° is a claim above' },
   { says: 'Near the lock, at pitch 80° say, a small turn about the lost direction needs large, fast swings of yaw and roll.', why: 'an example of the claim with numbers below' },
   { says: 'The buttons turn it by 10° about one of the fixed world axes', why: 'the demo’s step (TURN_STEP, checked in the claim on the jumps)' },

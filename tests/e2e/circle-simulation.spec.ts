@@ -4,7 +4,7 @@
 import type { Page } from '@playwright/test';
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { colourDistance, countOnScreen, expect, hexToRgb, projectInTest, settle, type Shot, shotOf, test, waitForPane } from './fixtures.ts';
+import { colourDistance, countOnScreen, expect, hexToRgb, projectInTest, settle, type Shot, shotOf, test, waitForPane } from './fixtures/index.ts';
 
 const ORANGE = hexToRgb(LIGHT.output);
 const TEAL = hexToRgb(LIGHT.accent);

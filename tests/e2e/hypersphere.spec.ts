@@ -5,7 +5,7 @@ import type { Page } from '@playwright/test';
 import { Quaternion, Vector3 } from 'three';
 import { EDGE } from '../../src/demos/hypersphere/view.ts';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures/index.ts';
 
 const ORANGE = hexToRgb(LIGHT.output);
 const SPACE = 'hypersphere/space';

@@ -6,7 +6,7 @@
 import type { Page } from '@playwright/test';
 import { deflateSync } from 'node:zlib';
 import { Matrix3, Matrix4, Vector3 } from 'three';
-import { expect, projectInTest, settle, type Shot, shotOf, test, waitForPane } from './fixtures.ts';
+import { expect, projectInTest, settle, type Shot, shotOf, test, waitForPane } from './fixtures/index.ts';
 
 const KEY = 'color-rotation/image';
 type Rect = { left: number; right: number; top: number; bottom: number };

@@ -4,7 +4,7 @@
 import type { Locator, Page } from '@playwright/test';
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures/index.ts';
 
 const NOSE = hexToRgb(LIGHT.output);
 /** The aircraft's size (centre to nose) in src/demos/composition/view.ts. */

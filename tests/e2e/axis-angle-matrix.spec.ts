@@ -3,7 +3,7 @@
 import { Matrix4, Vector3 } from 'three';
 import type { Page } from '@playwright/test';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures/index.ts';
 
 const KEY = 'axis-angle-matrix/main';
 const TEAL = hexToRgb(LIGHT.accent);

@@ -3,7 +3,7 @@
 // matrices agree with three.js; real controls show the lucky cases and Table 1's numbers.
 import type { Page } from '@playwright/test';
 import { Matrix4, Vector3 } from 'three';
-import { expect, settle, test } from './fixtures.ts';
+import { expect, settle, test } from './fixtures/index.ts';
 
 function rowMajor(axis: number[], deg: number): number[] {
   const e = new Matrix4().makeRotationAxis(new Vector3(...axis).normalize(), (deg * Math.PI) / 180).elements;

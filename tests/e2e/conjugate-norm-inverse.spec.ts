@@ -4,7 +4,7 @@
 import { Vector3 } from 'three';
 import type { Page } from '@playwright/test';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures/index.ts';
 
 const KEY = 'conjugate-norm-inverse/main';
 const ORANGE = hexToRgb(LIGHT.output);

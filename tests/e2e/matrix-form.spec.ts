@@ -5,7 +5,7 @@ import type { Page } from '@playwright/test';
 import { Matrix4, Quaternion, Vector3 } from 'three';
 import { TERM_COLOURS } from '../../src/demos/matrix-form/view.ts';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countNear, countOnScreen, expect, hexToRgb, projectInTest, settle, shot, test, waitForPane } from './fixtures.ts';
+import { countNear, countOnScreen, expect, hexToRgb, projectInTest, settle, shot, test, waitForPane } from './fixtures/index.ts';
 
 const KEY = 'matrix-form/main';
 

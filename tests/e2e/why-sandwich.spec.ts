@@ -5,8 +5,7 @@
 import type { Locator, Page } from '@playwright/test';
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countOnScreen, expect, hexToRgb, projectInTest, settle, shotOf, test, waitForPane } from './fixtures.ts';
-import { pixel } from './png.ts';
+import { countOnScreen, expect, hexToRgb, pixel, projectInTest, settle, shotOf, test, waitForPane } from './fixtures/index.ts';
 
 const KEY = 'why-sandwich/main';
 const ORANGE = hexToRgb(LIGHT.output);

@@ -4,7 +4,7 @@
 import type { Locator, Page } from '@playwright/test';
 import { Euler, Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures/index.ts';
 
 const KEY = 'interpolation/main';
 const SLERP = hexToRgb(LIGHT.output);

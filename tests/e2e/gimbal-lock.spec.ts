@@ -5,8 +5,7 @@
 import type { Locator, Page } from '@playwright/test';
 import { Euler, Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { colourDistance, countOnScreen, expect, hexToRgb, projectInTest, settle, shot, test, waitForPane } from './fixtures.ts';
-import { pixel, type Image } from './png.ts';
+import { colourDistance, countOnScreen, expect, hexToRgb, type Image, pixel, projectInTest, settle, shot, test, waitForPane } from './fixtures/index.ts';
 
 const GIMBAL = 'gimbal-lock/gimbal';
 const QUAT = 'gimbal-lock/quaternion';
