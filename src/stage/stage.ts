@@ -71,27 +71,129 @@ function probeContext(canvas: HTMLCanvasElement): WebGL2RenderingContext | null 
   }
 }
 
-function createStage(): Stage | null {
-  const layer = document.createElement('div');
-  layer.className = 'stage-layer';
-  layer.setAttribute('aria-hidden', 'true');
+/** The page's one canvas, in a layer over the page that scrolls with it (see fitCanvas); not yet in the page. */
+function stageCanvas(): HTMLCanvasElement {
   const canvas = document.createElement('canvas');
   canvas.className = 'stage-canvas';
   canvas.setAttribute('aria-hidden', 'true');
   canvas.tabIndex = -1;
-  const context = probeContext(canvas);
-  if (!context) return null;
+  return canvas;
+}
+
+function mountLayer(canvas: HTMLCanvasElement): void {
+  const layer = document.createElement('div');
+  layer.className = 'stage-layer';
+  layer.setAttribute('aria-hidden', 'true');
   layer.append(canvas);
   document.body.append(layer);
+}
 
+function createRenderer(canvas: HTMLCanvasElement, context: WebGL2RenderingContext): WebGLRenderer {
   const renderer = new WebGLRenderer({ canvas, context, antialias: true, alpha: true });
   renderer.setClearColor(0x000000, 0);
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
   renderer.info.autoReset = true;
+  return renderer;
+}
 
-  const canvasSize = new Vector2();
-  const panes = new Map<string, MountedPane>();
-  const paneByElement = new Map<Element, MountedPane>();
+const canvasSize = new Vector2();
+
+/** Sizes the canvas to the viewport and moves it to where the page has scrolled; gives the viewport's size. */
+function fitCanvas(renderer: WebGLRenderer, canvas: HTMLCanvasElement): { width: number; height: number } {
+  const width = document.documentElement.clientWidth;
+  const height = window.innerHeight;
+  renderer.getSize(canvasSize);
+  if (canvasSize.x !== width || canvasSize.y !== height) renderer.setSize(width, height, true);
+  canvas.style.transform = `translate(${window.scrollX}px, ${window.scrollY}px)`;
+  return { width, height };
+}
+
+/** Draws one pane into its element's rectangle of the canvas, if it is on screen (a viewport `width` × `height`)
+ * and not empty; says whether it drew. */
+function drawPane(renderer: WebGLRenderer, p: MountedPane, width: number, height: number): boolean {
+  if (!p.visible) return false;
+  const rect = p.element.getBoundingClientRect();
+  if (rect.bottom <= 0 || rect.top >= height || rect.right <= 0 || rect.left >= width) return false;
+  if (rect.width < 1 || rect.height < 1) return false;
+  const camera = p.pane.camera;
+  const aspect = rect.width / rect.height;
+  if (camera instanceof PerspectiveCamera && Math.abs(camera.aspect - aspect) > 1e-6) {
+    camera.aspect = aspect;
+    camera.updateProjectionMatrix();
+  } else if (camera instanceof OrthographicCamera) {
+    fitOrthographic(camera, aspect);
+  }
+  const bottom = height - rect.bottom;
+  renderer.setViewport(rect.left, bottom, rect.width, rect.height);
+  renderer.setScissor(rect.left, bottom, rect.width, rect.height);
+  renderer.render(p.pane.scene, camera);
+  p.draws++;
+  return true;
+}
+
+interface PaneSet {
+  readonly byKey: ReadonlyMap<string, MountedPane>;
+  anyVisible(): boolean;
+  add(key: string, element: HTMLElement, pane: Pane): PaneHandle;
+}
+
+/** The mounted panes, by key and by element, and which of them are on screen; each pane's handle. */
+function paneSet(requestFrame: () => void): PaneSet {
+  const byKey = new Map<string, MountedPane>();
+  const byElement = new Map<Element, MountedPane>();
+  const onScreen = new IntersectionObserver((entries) => {
+    for (const entry of entries) {
+      const p = byElement.get(entry.target);
+      if (p) p.visible = entry.isIntersecting;
+    }
+    requestFrame();
+  });
+  const resized = new ResizeObserver(() => requestFrame());
+  resized.observe(document.documentElement);
+
+  function add(key: string, element: HTMLElement, pane: Pane): PaneHandle {
+    if (byKey.has(key)) throw new Error(`stage: a pane named ${key} is already mounted`);
+    const orbit = pane.orbitTarget ? new OrbitRig(pane.camera, element, pane.orbitTarget, () => requestFrame()) : null;
+    const mounted: MountedPane = { key, element, pane, orbit, visible: false, draws: 0 };
+    byKey.set(key, mounted);
+    byElement.set(element, mounted);
+    onScreen.observe(element);
+    resized.observe(element);
+    return {
+      request: () => {
+        orbit?.setEnabled(pane.orbitEnabled?.() ?? true);
+        if (mounted.visible) requestFrame();
+      },
+      canOrbit: () => !!orbit && (pane.orbitEnabled?.() ?? true),
+      resetView: () => {
+        orbit?.reset();
+        requestFrame();
+      },
+      setTouchEngaged: (engaged) => orbit?.setTouchEngaged(engaged),
+      remove: () => {
+        onScreen.unobserve(element);
+        resized.unobserve(element);
+        orbit?.dispose();
+        byKey.delete(key);
+        byElement.delete(element);
+        requestFrame();
+      },
+    };
+  }
+
+  return {
+    byKey,
+    anyVisible: () => [...byKey.values()].some((p) => p.visible),
+    add,
+  };
+}
+
+function createStage(): Stage | null {
+  const canvas = stageCanvas();
+  const context = probeContext(canvas);
+  if (!context) return null;
+  mountLayer(canvas);
+  const renderer = createRenderer(canvas, context);
   // Kept from the start: once the context is lost, getExtension() gives nothing.
   const loseExtension = context.getExtension('WEBGL_lose_context');
   const listeners = new Set<StageEvents>();
@@ -100,72 +202,29 @@ function createStage(): Stage | null {
   let frames = 0;
   let drawCalls = 0;
 
-  const observer = new IntersectionObserver((entries) => {
-    for (const entry of entries) {
-      const p = paneByElement.get(entry.target);
-      if (p) p.visible = entry.isIntersecting;
-    }
-    requestFrame();
-  });
-
-  function anyVisible(): boolean {
-    for (const p of panes.values()) if (p.visible) return true;
-    return false;
-  }
-
   function requestFrame(): void {
     if (frameRequested) return;
     frameRequested = true;
     requestAnimationFrame(drawFrame);
   }
-
-  function fitCanvas(): { width: number; height: number } {
-    const width = document.documentElement.clientWidth;
-    const height = window.innerHeight;
-    renderer.getSize(canvasSize);
-    if (canvasSize.x !== width || canvasSize.y !== height) renderer.setSize(width, height, true);
-    canvas.style.transform = `translate(${window.scrollX}px, ${window.scrollY}px)`;
-    return { width, height };
-  }
+  const panes = paneSet(requestFrame);
 
   function drawFrame(): void {
     frameRequested = false;
     if (contextLost) return;
-    const { width, height } = fitCanvas();
+    const { width, height } = fitCanvas(renderer, canvas);
     renderer.setScissorTest(false);
     renderer.clear();
     renderer.setScissorTest(true);
     frames++;
-    for (const p of panes.values()) {
-      if (!p.visible) continue;
-      const rect = p.element.getBoundingClientRect();
-      if (rect.bottom <= 0 || rect.top >= height || rect.right <= 0 || rect.left >= width) continue;
-      if (rect.width < 1 || rect.height < 1) continue;
-      const camera = p.pane.camera;
-      const aspect = rect.width / rect.height;
-      if (camera instanceof PerspectiveCamera && Math.abs(camera.aspect - aspect) > 1e-6) {
-        camera.aspect = aspect;
-        camera.updateProjectionMatrix();
-      } else if (camera instanceof OrthographicCamera) {
-        fitOrthographic(camera, aspect);
-      }
-      const bottom = height - rect.bottom;
-      renderer.setViewport(rect.left, bottom, rect.width, rect.height);
-      renderer.setScissor(rect.left, bottom, rect.width, rect.height);
-      renderer.render(p.pane.scene, camera);
-      drawCalls += renderer.info.render.calls;
-      p.draws++;
-    }
+    for (const p of panes.byKey.values()) if (drawPane(renderer, p, width, height)) drawCalls += renderer.info.render.calls;
   }
 
-  const onScrollOrResize = (): void => {
-    if (anyVisible()) requestFrame();
+  const onScroll = (): void => {
+    if (panes.anyVisible()) requestFrame();
   };
-  window.addEventListener('scroll', onScrollOrResize, { passive: true });
+  window.addEventListener('scroll', onScroll, { passive: true });
   window.addEventListener('resize', () => requestFrame(), { passive: true });
-  const resizeObserver = new ResizeObserver(() => requestFrame());
-  resizeObserver.observe(document.documentElement);
-
   canvas.addEventListener('webglcontextlost', (event) => {
     event.preventDefault();
     contextLost = true;
@@ -178,35 +237,7 @@ function createStage(): Stage | null {
   });
 
   const api: Stage = {
-    addPane(key, element, pane) {
-      if (panes.has(key)) throw new Error(`stage: a pane named ${key} is already mounted`);
-      const orbit = pane.orbitTarget ? new OrbitRig(pane.camera, element, pane.orbitTarget, () => requestFrame()) : null;
-      const mounted: MountedPane = { key, element, pane, orbit, visible: false, draws: 0 };
-      panes.set(key, mounted);
-      paneByElement.set(element, mounted);
-      observer.observe(element);
-      resizeObserver.observe(element);
-      return {
-        request: () => {
-          orbit?.setEnabled(pane.orbitEnabled?.() ?? true);
-          if (mounted.visible) requestFrame();
-        },
-        canOrbit: () => !!orbit && (pane.orbitEnabled?.() ?? true),
-        resetView: () => {
-          orbit?.reset();
-          requestFrame();
-        },
-        setTouchEngaged: (engaged) => orbit?.setTouchEngaged(engaged),
-        remove: () => {
-          observer.unobserve(element);
-          resizeObserver.unobserve(element);
-          orbit?.dispose();
-          panes.delete(key);
-          paneByElement.delete(element);
-          requestFrame();
-        },
-      };
-    },
+    addPane: (key, element, pane) => panes.add(key, element, pane),
     requestAll: requestFrame,
     subscribe(events) {
       listeners.add(events);
@@ -216,14 +247,14 @@ function createStage(): Stage | null {
       contexts: 1,
       frames,
       drawCalls,
-      panes: panes.size,
-      visiblePanes: [...panes.values()].filter((p) => p.visible).length,
-      drawsByPane: Object.fromEntries([...panes.values()].map((p) => [p.key, p.draws])),
+      panes: panes.byKey.size,
+      visiblePanes: [...panes.byKey.values()].filter((p) => p.visible).length,
+      drawsByPane: Object.fromEntries([...panes.byKey.values()].map((p) => [p.key, p.draws])),
       memory: { geometries: renderer.info.memory.geometries, textures: renderer.info.memory.textures },
       contextLost,
     }),
   };
-  installTestHook(api, panes, loseExtension);
+  installTestHook(api, panes.byKey, loseExtension);
   return api;
 }
 
@@ -264,7 +295,7 @@ declare global {
   }
 }
 
-function installTestHook(api: Stage, panes: Map<string, MountedPane>, loseExt: WEBGL_lose_context | null): void {
+function installTestHook(api: Stage, panes: ReadonlyMap<string, MountedPane>, loseExt: WEBGL_lose_context | null): void {
   window.__quaternionExplainer = {
     panes: () => [...panes.keys()],
     project(key, point) {

@@ -2,10 +2,8 @@
 // it starts, the F turned by eq. 1 (its matrix applied as is), the path of the F's tip, the column of
 // the chosen entry as the arrow R i, R j or R k, and, if asked, the F under the misprinted matrix.
 import {
-  AmbientLight,
   BoxGeometry,
   Color,
-  DirectionalLight,
   EdgesGeometry,
   Group,
   LineBasicMaterial,
@@ -14,15 +12,13 @@ import {
   Mesh,
   MeshBasicMaterial,
   MeshLambertMaterial,
-  PerspectiveCamera,
-  Scene,
   type Material,
   Vector3,
 } from 'three';
-import { scale3, type Vec3 } from '../../math/index.ts';
+import type { Vec3 } from '../../math/index.ts';
 import { toMatrix4 } from '../../stage/adapter.ts';
-import { currentPalette } from '../../stage/palette.ts';
-import { AngleArc, Arrow, axes, marker, textLabel, type Track } from '../../stage/primitives/index.ts';
+import { AngleArc, Arrow, marker, RotationAxis, textLabel, type Track } from '../../stage/primitives/index.ts';
+import { standardScene } from '../../stage/scene.ts';
 import type { DemoView } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
 import { block3, type AxisAngleMatrixOutputs, type AxisAngleMatrixParams } from './index.ts';
@@ -51,19 +47,10 @@ function letterF(track: Track, material: Material, edgeColor: string, edgeOpacit
 }
 
 export function createView({ track, local }: ViewTools): DemoView<AxisAngleMatrixParams, AxisAngleMatrixOutputs> {
-  const palette = currentPalette();
-  const halo = palette.background;
-  const scene = new Scene();
-  scene.add(new AmbientLight(0xffffff, 1.6), new DirectionalLight(0xffffff, 1.8));
-  (scene.children[1] as DirectionalLight).position.set(3, 1.5, 5);
-  const camera = new PerspectiveCamera(30, 4 / 3, 0.1, 100);
-  camera.up.set(0, 0, 1);
-  camera.position.set(3.75, 2.5, 2.15);
-  camera.lookAt(0, 0.1, 0.3);
-
-  scene.add(axes(track, [palette.x, palette.y, palette.z], ['i', 'j', 'k'], 1.3, halo));
-  const axisLine = new Arrow(track, palette.axis, { radius: 0.012, headLength: 0.12, headRadius: 0.04, label: 'u', labelHalo: halo });
-  const axisTail = new Arrow(track, palette.axis, { radius: 0.012, headLength: 0.001, headRadius: 0.012, opacity: 0.5 });
+  // Lit as the F always was: the key light a little weaker than the aircraft views', and no fill light.
+  const view = standardScene(track, { eye: [3.75, 2.5, 2.15], target: [0, 0.1, 0.3], axes: { length: 1.3 }, lights: { key: 1.8, fill: 0 } });
+  const { palette, halo, scene } = view;
+  const axis = new RotationAxis(track, palette.axis, { labelHalo: halo });
 
   const ghost = letterF(
     track,
@@ -94,15 +81,14 @@ export function createView({ track, local }: ViewTools): DemoView<AxisAngleMatri
 
   const arc = new AngleArc(track, palette.accent);
   const columns = (['i', 'j', 'k'] as const).map((u) => new Arrow(track, palette.input, { radius: 0.02, label: `R${u}`, labelHalo: halo }));
-  scene.add(axisTail, axisLine, ghost, printed, printedLabel, turned, arc, ...columns);
+  scene.add(axis, ghost, printed, printedLabel, turned, arc, ...columns);
 
   const m4 = new Matrix4();
   return {
-    panes: [{ name: 'main', label: '3D view of the turned letter F', scene, camera, orbitTarget: [0, 0.1, 0.3] }],
+    panes: [view.pane('3D view of the turned letter F')],
     update(p, o) {
       const u = o.unitAxis;
-      axisLine.set([0, 0, 0], scale3(u, 1.55));
-      axisTail.set([0, 0, 0], scale3(u, -1.55));
+      axis.set(u, 1.55);
       turned.matrix.copy(toMatrix4(block3(o.matrix), m4));
       turned.matrixWorldNeedsUpdate = true;
       printed.visible = p.printed;

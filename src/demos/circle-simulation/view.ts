@@ -8,27 +8,11 @@
 // The frame is the paper's: y up on the screen, z toward the viewer of the front view.
 // The panes are fixed when the view is built, so the main pane keeps both cameras and its `camera`
 // is a getter that returns the one the `view` parameter asks for (the stage reads it every frame).
-import {
-  BufferAttribute,
-  BufferGeometry,
-  CircleGeometry,
-  Color,
-  GridHelper,
-  Line,
-  LineBasicMaterial,
-  Mesh,
-  MeshBasicMaterial,
-  type Object3D,
-  OrthographicCamera,
-  PerspectiveCamera,
-  Quaternion,
-  Scene,
-  Vector3,
-} from 'three';
-import { rotateVectors, scale3, type Vec3 } from '../../math/index.ts';
+import { CircleGeometry, Color, GridHelper, LineBasicMaterial, Mesh, MeshBasicMaterial, type Object3D, OrthographicCamera, Quaternion, Vector3 } from 'three';
+import { rotateVectors, type Vec3 } from '../../math/index.ts';
 import { toVector3 } from '../../stage/adapter.ts';
-import { currentPalette } from '../../stage/palette.ts';
-import { Arrow, circle, marker, setLabelAnchor, textLabel, Trail } from '../../stage/primitives/index.ts';
+import { circle, marker, Polyline, RotationAxis, setLabelAnchor, textLabel, Trail } from '../../stage/primitives/index.ts';
+import { standardScene } from '../../stage/scene.ts';
 import type { DemoView, Pane } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
 import { pathPoints, type CircleSimulationOutputs, type CircleSimulationParams } from './index.ts';
@@ -56,33 +40,22 @@ function ortho(position: Vec3, up: Vec3, aspect: number, layers: number[]): Orth
 }
 
 export function createView({ track }: ViewTools): DemoView<CircleSimulationParams, CircleSimulationOutputs> {
-  const palette = currentPalette();
-  const halo = palette.background;
-  const scene = new Scene();
+  // ---- the scene, its 3D camera, and the coordinate axes, each on its own layer so that a view along an axis
+  // does not show it end-on
+  const view = standardScene(track, { eye: [3.6, 2.3, 5.1], target: ORBIT_TARGET, fov: 34, up: [0, 1, 0], axes: { letters: ['x', 'y', 'z'], length: 1.3 } });
+  const { palette, halo, scene } = view;
+  const axisLayers = [LAYER.xAxis, LAYER.yAxis, LAYER.zAxis];
+  view.axes?.children.forEach((arrow, i) => onLayer(arrow, axisLayers[i]!));
 
   // ---- cameras
   const paperCamera = ortho([0, 0, 10], [0, 1, 0], 4 / 3, [LAYER.common, LAYER.xAxis, LAYER.yAxis, LAYER.zTowardYou]);
-  const perspCamera = new PerspectiveCamera(34, 4 / 3, 0.1, 100);
-  perspCamera.up.set(0, 1, 0);
-  perspCamera.position.set(3.6, 2.3, 5.1);
-  perspCamera.lookAt(toVector3(ORBIT_TARGET));
+  const perspCamera = view.camera;
   perspCamera.layers.enableAll();
   perspCamera.layers.disable(LAYER.zTowardYou);
   const frontCamera = ortho([0, 0, 10], [0, 1, 0], 1, [LAYER.common, LAYER.xAxis, LAYER.yAxis]);
   const sideCamera = ortho([10, 0, 0], [0, 1, 0], 1, [LAYER.common, LAYER.yAxis, LAYER.zAxis]);
   const topCamera = ortho([0, 10, 0], [0, 0, -1], 1, [LAYER.common, LAYER.xAxis, LAYER.zAxis]);
 
-  // ---- coordinate axes, each on its own layer so that a view along an axis does not show it end-on
-  const axisArrows: [Arrow, number, Vec3, string][] = [
-    [new Arrow(track, palette.x, { radius: 0.008, headLength: 0.08, headRadius: 0.028, label: 'x', labelHalo: halo }), LAYER.xAxis, [1.3, 0, 0], 'x'],
-    [new Arrow(track, palette.y, { radius: 0.008, headLength: 0.08, headRadius: 0.028, label: 'y', labelHalo: halo }), LAYER.yAxis, [0, 1.3, 0], 'y'],
-    [new Arrow(track, palette.z, { radius: 0.008, headLength: 0.08, headRadius: 0.028, label: 'z', labelHalo: halo }), LAYER.zAxis, [0, 0, 1.3], 'z'],
-  ];
-  for (const [arrow, layer, end] of axisArrows) {
-    arrow.set([0, 0, 0], end);
-    onLayer(arrow, layer);
-    scene.add(arrow);
-  }
   const towardYou = textLabel(track, 'z points at you', palette.z, 0.13, halo);
   towardYou.position.set(-1.5, -1.5, 0);
   towardYou.center.set(0, 0.5);
@@ -96,14 +69,10 @@ export function createView({ track }: ViewTools): DemoView<CircleSimulationParam
     const a = (i / SEGMENTS) * Math.PI * 2;
     baseCircle.set([Math.cos(a), Math.sin(a), 0], i * 3);
   }
-  const turnedPositions = new Float32Array(baseCircle.length);
-  const turnedGeometry = track(new BufferGeometry());
-  turnedGeometry.setAttribute('position', new BufferAttribute(turnedPositions, 3));
-  const turned = new Line(turnedGeometry, track(new LineBasicMaterial({ color: new Color(palette.input) })));
+  const turned = new Polyline(track, palette.input, SEGMENTS + 1);
   const orbit = circle(track, palette.accent, 1, [0, 0, 1], 0.3, SEGMENTS);
 
-  const axisLine = new Arrow(track, palette.axis, { radius: 0.012, headLength: 0.12, headRadius: 0.04, label: 'u', labelHalo: halo });
-  const axisTail = new Arrow(track, palette.axis, { radius: 0.012, headLength: 0.001, headRadius: 0.012, opacity: 0.45 });
+  const axis = new RotationAxis(track, palette.axis, { labelHalo: halo, tailOpacity: 0.45 });
 
   const trail = new Trail(track, palette.accent, 200);
   const start = marker(track, palette.neutral, 0.035);
@@ -112,7 +81,7 @@ export function createView({ track }: ViewTools): DemoView<CircleSimulationParam
   Object.assign(point.material as MeshBasicMaterial, { depthTest: false, transparent: true });
   point.renderOrder = 6;
   const pointLabel = textLabel(track, 'p', palette.output, 0.2, halo);
-  scene.add(original, orbit, turned, axisTail, axisLine, trail, start, point, pointLabel);
+  scene.add(original, orbit, turned, axis, trail, start, point, pointLabel);
 
   // ---- depth cues (the 3D camera alone sees this layer)
   const grid = new GridHelper(3, 6, new Color(palette.neutral), new Color(palette.neutral));
@@ -121,10 +90,7 @@ export function createView({ track }: ViewTools): DemoView<CircleSimulationParam
   grid.position.y = FLOOR;
   (grid.material as LineBasicMaterial).transparent = true;
   (grid.material as LineBasicMaterial).opacity = 0.45;
-  const dropPositions = new Float32Array(6);
-  const dropGeometry = track(new BufferGeometry());
-  dropGeometry.setAttribute('position', new BufferAttribute(dropPositions, 3));
-  const drop = new Line(dropGeometry, track(new LineBasicMaterial({ color: new Color(palette.output), transparent: true, opacity: 0.6 })));
+  const drop = new Polyline(track, palette.output, 2, { opacity: 0.6 });
   const shadow = new Mesh(
     track(new CircleGeometry(0.075, 28)),
     track(new MeshBasicMaterial({ color: new Color(palette.text), transparent: true, opacity: 0.4, depthWrite: false })),
@@ -163,12 +129,9 @@ export function createView({ track }: ViewTools): DemoView<CircleSimulationParam
     update(p, o) {
       mode = p.view;
       const u = o.unitAxis;
-      axisLine.set([0, 0, 0], scale3(u, 1.45));
-      axisTail.set([0, 0, 0], scale3(u, -1.45));
-
-      rotateVectors(o.q, baseCircle, turnedPositions);
-      (turnedGeometry.getAttribute('position') as BufferAttribute).needsUpdate = true;
-      turnedGeometry.computeBoundingSphere();
+      axis.set(u, 1.45);
+      rotateVectors(o.q, baseCircle, turned.positions);
+      turned.changed();
 
       orbit.visible = o.orbitRadius > 1e-6;
       orbit.position.set(o.orbitCentre[0], o.orbitCentre[1], o.orbitCentre[2]);
@@ -183,9 +146,7 @@ export function createView({ track }: ViewTools): DemoView<CircleSimulationParam
       pointLabel.position.set(x + 0.14, y + 0.14, z);
       setLabelAnchor(pointLabel, x, y, z);
 
-      dropPositions.set([x, y, z, x, FLOOR, z]);
-      (dropGeometry.getAttribute('position') as BufferAttribute).needsUpdate = true;
-      dropGeometry.computeBoundingSphere();
+      drop.set([x, y, z], [x, FLOOR, z]);
       shadow.position.set(x, FLOOR + 0.003, z);
       trailShadow.setPoints(path.map((q): Vec3 => [q[0], FLOOR + 0.002, q[2]]), true);
     },

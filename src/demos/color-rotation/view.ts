@@ -33,8 +33,6 @@ import {
   MeshBasicMaterial,
   NearestFilter,
   NoColorSpace,
-  OrthographicCamera,
-  PerspectiveCamera,
   PlaneGeometry,
   RGBAFormat,
   Scene,
@@ -43,13 +41,15 @@ import {
   SRGBColorSpace,
   UnsignedByteType,
 } from 'three';
-import { degToRad, scale3, type Vec3 } from '../../math/index.ts';
-import { currentPalette } from '../../stage/palette.ts';
-import { AngleArc, Arrow, axes, marker, textLabel } from '../../stage/primitives/index.ts';
-import type { DemoView } from '../../stage/view.ts';
-import type { ViewTools } from '../contract.ts';
+import { degToRad, type Vec3 } from '../../math/index.ts';
+import { currentPalette, type Palette } from '../../stage/palette.ts';
+import { AngleArc, Arrow, marker, RotationAxis, textLabel, type Track } from '../../stage/primitives/index.ts';
+import { flatCamera, standardScene } from '../../stage/scene.ts';
+import type { DemoView, Pane } from '../../stage/view.ts';
+import type { LocalState, ViewTools } from '../contract.ts';
 import {
   centreColour,
+  clip01,
   colourTurn,
   generatedImage,
   isClipped,
@@ -139,33 +139,40 @@ function imageColour(c: Vec3, out = new Color()): Color {
   return out.setRGB(c[0], c[1], c[2], SRGBColorSpace);
 }
 
-export function createView({ track, local }: ViewTools): DemoView<ColorRotationParams, ColorRotationOutputs> {
-  const palette = currentPalette();
+/** The material that draws the image on a quad: as it is, or (`turn`) with every texel's colour turned. */
+function imageMaterial(track: Track, turn: boolean): ShaderMaterial {
+  return track(
+    new ShaderMaterial({
+      vertexShader: VERTEX,
+      fragmentShader: FRAGMENT,
+      uniforms: {
+        uImage: { value: null },
+        uMatrix: { value: new Matrix3() },
+        uTurn: { value: turn },
+        uBgr: { value: false },
+        uMarkClipped: { value: false },
+      },
+      side: DoubleSide,
+    }),
+  );
+}
+
+interface ImagePane {
+  readonly pane: Pane;
+  /** Shows this image (its texture) in both quads, each fitted into its box. */
+  show(img: RgbaImage, texture: DataTexture): void;
+  /** The turn the "after" quad applies. */
+  turn(p: ColorRotationParams, o: ColorRotationOutputs): void;
+  layout(): { before: QuadRect; after: QuadRect };
+}
+
+/** The image pane: the picture before and after the turn, each a textured quad in a frame, with a caption. */
+function imagePane(track: Track, palette: Palette): ImagePane {
   const halo = palette.background;
-
-  // ================= the image pane
-  const imageScene = new Scene();
-  const imageCamera = new OrthographicCamera(-1.6, 1.6, 1.2, -1.2, 0.1, 10);
-  imageCamera.position.set(0, 0, 5);
-  imageCamera.lookAt(0, 0, 0);
-
-  const makeMaterial = (turn: boolean): ShaderMaterial =>
-    track(
-      new ShaderMaterial({
-        vertexShader: VERTEX,
-        fragmentShader: FRAGMENT,
-        uniforms: {
-          uImage: { value: null },
-          uMatrix: { value: new Matrix3() },
-          uTurn: { value: turn },
-          uBgr: { value: false },
-          uMarkClipped: { value: false },
-        },
-        side: DoubleSide,
-      }),
-    );
-  const beforeMaterial = makeMaterial(false);
-  const afterMaterial = makeMaterial(true);
+  const scene = new Scene();
+  const camera = flatCamera(1.6, 1.2);
+  const beforeMaterial = imageMaterial(track, false);
+  const afterMaterial = imageMaterial(track, true);
   const quadGeometry = track(new PlaneGeometry(1, 1));
   const beforeQuad = new Mesh(quadGeometry, beforeMaterial);
   const afterQuad = new Mesh(quadGeometry, afterMaterial);
@@ -176,100 +183,9 @@ export function createView({ track, local }: ViewTools): DemoView<ColorRotationP
   const afterFrame = new LineLoop(frameGeometry, frameMaterial);
   const beforeLabel = textLabel(track, 'before', palette.text, 0.17, halo);
   const afterLabel = textLabel(track, 'after the turn', palette.text, 0.17, halo);
-  imageScene.add(beforeQuad, afterQuad, beforeFrame, afterFrame, beforeLabel, afterLabel);
-
-  // ================= the cube pane
-  const cubeScene = new Scene();
-  const cubeCamera = new PerspectiveCamera(32, 4 / 3, 0.1, 100);
-  cubeCamera.up.set(0, 0, 1);
-  const cubeTarget: Vec3 = [0.45, 0.45, 0.4];
-  cubeCamera.position.set(cubeTarget[0] + 2.9, cubeTarget[1] - 3.3, cubeTarget[2] + 2.1);
-  cubeCamera.lookAt(cubeTarget[0], cubeTarget[1], cubeTarget[2]);
-
-  const edges: number[] = [];
-  for (const [a, b] of [
-    [[0, 0, 0], [1, 0, 0]], [[0, 0, 0], [0, 1, 0]], [[0, 0, 0], [0, 0, 1]],
-    [[1, 1, 1], [0, 1, 1]], [[1, 1, 1], [1, 0, 1]], [[1, 1, 1], [1, 1, 0]],
-    [[1, 0, 0], [1, 1, 0]], [[1, 0, 0], [1, 0, 1]], [[0, 1, 0], [1, 1, 0]],
-    [[0, 1, 0], [0, 1, 1]], [[0, 0, 1], [1, 0, 1]], [[0, 0, 1], [0, 1, 1]],
-  ] as const)
-    edges.push(...a, ...b);
-  const cubeGeometry = track(new BufferGeometry());
-  cubeGeometry.setAttribute('position', new BufferAttribute(new Float32Array(edges), 3));
-  const cube = new LineSegments(cubeGeometry, track(new LineBasicMaterial({ color: new Color(palette.neutral) })));
-  cubeScene.add(cube);
-  cubeScene.add(axes(track, [palette.x, palette.y, palette.z], ['r', 'g', 'b'], 1.3, halo));
-  const corners: [Vec3, string | null][] = [
-    [[0, 0, 0], 'black'], [[1, 1, 1], 'white'], [[1, 0, 0], null], [[0, 1, 0], null], [[0, 0, 1], null],
-    [[1, 1, 0], 'yellow'], [[0, 1, 1], 'cyan'], [[1, 0, 1], 'magenta'],
-  ];
-  for (const [c, name] of corners) {
-    const m = marker(track, palette.neutral, 0.03);
-    (m.material as MeshBasicMaterial).color = imageColour(c);
-    m.position.set(c[0], c[1], c[2]);
-    cubeScene.add(m);
-    if (name) {
-      const label = textLabel(track, name, palette.text, 0.11, halo);
-      label.position.set(c[0] + (c[0] - 0.5) * 0.28, c[1] + (c[1] - 0.5) * 0.28, c[2] + (c[2] - 0.5) * 0.28);
-      cubeScene.add(label);
-    }
-  }
-  const axisLine = new Arrow(track, palette.axis, { radius: 0.01, headLength: 0.1, headRadius: 0.035, label: 'u', labelHalo: halo });
-  const axisTail = new Arrow(track, palette.axis, { radius: 0.01, headLength: 0.001, headRadius: 0.01, opacity: 0.45 });
-  const input = new Arrow(track, palette.input, { radius: 0.014, headLength: 0.09, headRadius: 0.035, label: 'c', labelHalo: halo });
-  const output = new Arrow(track, palette.output, { radius: 0.014, headLength: 0.09, headRadius: 0.035, label: 'c′', labelHalo: halo });
-  const arc = new AngleArc(track, palette.output);
-  cubeScene.add(axisTail, axisLine, arc, input, output);
-
-  const dotGeometry = track(new SphereGeometry(1, 14, 10));
-  // Tracked too: disposing an InstancedMesh frees its instance buffers.
-  const after = track(new InstancedMesh(dotGeometry, track(new MeshBasicMaterial()), MAX_SAMPLES));
-  const before = track(new InstancedMesh(dotGeometry, track(new MeshBasicMaterial({ transparent: true, opacity: 0.55 })), MAX_SAMPLES));
-  const clipPositions = new Float32Array(MAX_SAMPLES * 6);
-  const clipGeometry = track(new BufferGeometry());
-  clipGeometry.setAttribute('position', new BufferAttribute(clipPositions, 3));
-  const clipLines = new LineSegments(clipGeometry, track(new LineBasicMaterial({ color: new Color(palette.neutral), transparent: true, opacity: 0.7 })));
-  cubeScene.add(before, after, clipLines);
-
-  // ================= images and textures
-  const textures = new Map<RgbaImage, DataTexture>();
-  let fileImage: RgbaImage | null = null;
-  function textureFor(img: RgbaImage): DataTexture {
-    let t = textures.get(img);
-    if (!t) {
-      t = track(new DataTexture(new Uint8Array(img.data.buffer, img.data.byteOffset, img.data.byteLength), img.width, img.height, RGBAFormat, UnsignedByteType));
-      t.colorSpace = NoColorSpace;
-      t.magFilter = NearestFilter;
-      t.minFilter = NearestFilter;
-      t.generateMipmaps = false;
-      t.needsUpdate = true;
-      textures.set(img, t);
-    }
-    return t;
-  }
-  function currentImage(p: ColorRotationParams): RgbaImage {
-    if (p.image !== 'file') return generatedImage(p.image);
-    const picked = local.get<PickedImage>(FILE_KEY);
-    const img = picked?.image ?? generatedPlaceholder;
-    if (picked && fileImage !== img) {
-      // A new file replaces the last one: free the old texture.
-      if (fileImage) {
-        textures.get(fileImage)?.dispose();
-        textures.delete(fileImage);
-      }
-      fileImage = img;
-    }
-    return img;
-  }
-  const generatedPlaceholder = placeholder();
-
-  let shown: RgbaImage | null = null;
-  let samples: Vec3[] = [];
-  let lastParams: ColorRotationParams | null = null;
+  scene.add(beforeQuad, afterQuad, beforeFrame, afterFrame, beforeLabel, afterLabel);
   let beforeRect: QuadRect = { left: 0, right: 0, top: 0, bottom: 0 };
   let afterRect: QuadRect = beforeRect;
-  const tmpMatrix = new Matrix4();
-  const tmpColour = new Color();
 
   function place(quad: Mesh, frame: LineLoop, r: QuadRect): void {
     for (const o of [quad, frame]) {
@@ -279,32 +195,84 @@ export function createView({ track, local }: ViewTools): DemoView<ColorRotationP
     frame.position.z = 0.01;
   }
 
-  function showImage(img: RgbaImage): void {
-    shown = img;
-    const texture = textureFor(img);
-    beforeMaterial.uniforms.uImage!.value = texture;
-    afterMaterial.uniforms.uImage!.value = texture;
-    beforeRect = fit(img, -BOX.centreX);
-    afterRect = fit(img, BOX.centreX);
-    place(beforeQuad, beforeFrame, beforeRect);
-    place(afterQuad, afterFrame, afterRect);
-    beforeLabel.position.set(-BOX.centreX, beforeRect.top + 0.14, 0.02);
-    afterLabel.position.set(BOX.centreX, afterRect.top + 0.14, 0.02);
-    samples = sampleColours(img, MAX_SAMPLES);
-  }
+  return {
+    pane: { name: 'image', label: 'The image before and after the turn', scene, camera },
+    show(img, texture) {
+      beforeMaterial.uniforms.uImage!.value = texture;
+      afterMaterial.uniforms.uImage!.value = texture;
+      beforeRect = fit(img, -BOX.centreX);
+      afterRect = fit(img, BOX.centreX);
+      place(beforeQuad, beforeFrame, beforeRect);
+      place(afterQuad, afterFrame, afterRect);
+      beforeLabel.position.set(-BOX.centreX, beforeRect.top + 0.14, 0.02);
+      afterLabel.position.set(BOX.centreX, afterRect.top + 0.14, 0.02);
+    },
+    turn(p, o) {
+      const m = o.matrix;
+      (afterMaterial.uniforms.uMatrix!.value as Matrix3).set(m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8]);
+      afterMaterial.uniforms.uBgr!.value = p.order === 'bgr';
+      afterMaterial.uniforms.uMarkClipped!.value = p.clip;
+    },
+    layout: () => ({ before: { ...beforeRect }, after: { ...afterRect } }),
+  };
+}
 
-  function updateCube(p: ColorRotationParams, o: ColorRotationOutputs, img: RgbaImage): void {
-    const u = o.unitAxis;
-    axisLine.set([0, 0, 0], scale3(u, 1.85));
-    axisTail.set([0, 0, 0], scale3(u, -0.6));
-    const turn = colourTurn(p.axis, p.angle, p.order, p.direction);
+/** The RGB cube's twelve edges, black at the origin. */
+function cubeEdges(track: Track, colour: string): LineSegments {
+  const edges: number[] = [];
+  for (const [a, b] of [
+    [[0, 0, 0], [1, 0, 0]], [[0, 0, 0], [0, 1, 0]], [[0, 0, 0], [0, 0, 1]],
+    [[1, 1, 1], [0, 1, 1]], [[1, 1, 1], [1, 0, 1]], [[1, 1, 1], [1, 1, 0]],
+    [[1, 0, 0], [1, 1, 0]], [[1, 0, 0], [1, 0, 1]], [[0, 1, 0], [1, 1, 0]],
+    [[0, 1, 0], [0, 1, 1]], [[0, 0, 1], [1, 0, 1]], [[0, 0, 1], [0, 1, 1]],
+  ] as const)
+    edges.push(...a, ...b);
+  const geometry = track(new BufferGeometry());
+  geometry.setAttribute('position', new BufferAttribute(new Float32Array(edges), 3));
+  return new LineSegments(geometry, track(new LineBasicMaterial({ color: new Color(colour) })));
+}
+
+/** The cube's corners, each a dot of its own colour, the named ones with their names. */
+function cubeCorners(track: Track, scene: Scene, palette: Palette): void {
+  const corners: [Vec3, string | null][] = [
+    [[0, 0, 0], 'black'], [[1, 1, 1], 'white'], [[1, 0, 0], null], [[0, 1, 0], null], [[0, 0, 1], null],
+    [[1, 1, 0], 'yellow'], [[0, 1, 1], 'cyan'], [[1, 0, 1], 'magenta'],
+  ];
+  for (const [c, name] of corners) {
+    const m = marker(track, palette.neutral, 0.03);
+    (m.material as MeshBasicMaterial).color = imageColour(c);
+    m.position.set(c[0], c[1], c[2]);
+    scene.add(m);
+    if (name) {
+      const label = textLabel(track, name, palette.text, 0.11, palette.background);
+      label.position.set(c[0] + (c[0] - 0.5) * 0.28, c[1] + (c[1] - 0.5) * 0.28, c[2] + (c[2] - 0.5) * 0.28);
+      scene.add(label);
+    }
+  }
+}
+
+/** Sample colours as dots in the cube: after the turn (big, in their clipped colour, with a thin line to the cube
+ * where they were clipped) and before it (small). */
+function colourDots(track: Track, scene: Scene, palette: Palette): (turned: Float64Array, samples: readonly Vec3[]) => void {
+  const dotGeometry = track(new SphereGeometry(1, 14, 10));
+  // Tracked too: disposing an InstancedMesh frees its instance buffers.
+  const after = track(new InstancedMesh(dotGeometry, track(new MeshBasicMaterial()), MAX_SAMPLES));
+  const before = track(new InstancedMesh(dotGeometry, track(new MeshBasicMaterial({ transparent: true, opacity: 0.55 })), MAX_SAMPLES));
+  const clipPositions = new Float32Array(MAX_SAMPLES * 6);
+  const clipGeometry = track(new BufferGeometry());
+  clipGeometry.setAttribute('position', new BufferAttribute(clipPositions, 3));
+  const clipLines = new LineSegments(clipGeometry, track(new LineBasicMaterial({ color: new Color(palette.neutral), transparent: true, opacity: 0.7 })));
+  scene.add(before, after, clipLines);
+  const tmpMatrix = new Matrix4();
+  const tmpColour = new Color();
+
+  return (turned, samples) => {
     const n = samples.length;
-    const turned = turnColours(turn, Float64Array.from(samples.flat()));
     let clippedCount = 0;
     for (let i = 0; i < n; i++) {
       const s = samples[i]!;
       const w: Vec3 = [turned[i * 3]!, turned[i * 3 + 1]!, turned[i * 3 + 2]!];
-      const shownColour: Vec3 = [Math.min(1, Math.max(0, w[0])), Math.min(1, Math.max(0, w[1])), Math.min(1, Math.max(0, w[2]))];
+      const shownColour = clip01(w);
       after.setMatrixAt(i, tmpMatrix.makeScale(0.032, 0.032, 0.032).setPosition(w[0], w[1], w[2]));
       after.setColorAt(i, imageColour(shownColour, tmpColour));
       before.setMatrixAt(i, tmpMatrix.makeScale(0.016, 0.016, 0.016).setPosition(s[0], s[1], s[2]));
@@ -324,13 +292,94 @@ export function createView({ track, local }: ViewTools): DemoView<ColorRotationP
     clipGeometry.setDrawRange(0, clippedCount * 2);
     (clipGeometry.getAttribute('position') as BufferAttribute).needsUpdate = true;
     clipGeometry.computeBoundingSphere();
+  };
+}
 
-    const c = centreColour(img);
-    const c2 = turnColours(turn, Float64Array.from(c));
-    input.set([0, 0, 0], c);
-    output.set([0, 0, 0], [c2[0]!, c2[1]!, c2[2]!]);
-    arc.set(u, c, degToRad(o.effectiveAngle));
-  }
+interface CubePane {
+  readonly pane: Pane;
+  update(p: ColorRotationParams, o: ColorRotationOutputs, img: RgbaImage, samples: readonly Vec3[]): void;
+}
+
+/** The cube pane: the RGB colour cube with the image's colours, the centre pixel's colour c, its image c′ and the
+ * arc between them, and the axis u through the cube. */
+function cubePane(track: Track): CubePane {
+  const target: Vec3 = [0.45, 0.45, 0.4];
+  const view = standardScene(track, {
+    eye: [target[0] + 2.9, target[1] - 3.3, target[2] + 2.1],
+    target,
+    fov: 32,
+    axes: { letters: ['r', 'g', 'b'], length: 1.3 },
+  });
+  const { palette, halo, scene } = view;
+  scene.add(cubeEdges(track, palette.neutral));
+  cubeCorners(track, scene, palette);
+  const axis = new RotationAxis(track, palette.axis, { radius: 0.01, headLength: 0.1, headRadius: 0.035, labelHalo: halo, tailOpacity: 0.45 });
+  const input = new Arrow(track, palette.input, { radius: 0.014, headLength: 0.09, headRadius: 0.035, label: 'c', labelHalo: halo });
+  const output = new Arrow(track, palette.output, { radius: 0.014, headLength: 0.09, headRadius: 0.035, label: 'c′', labelHalo: halo });
+  const arc = new AngleArc(track, palette.output);
+  scene.add(axis, arc, input, output);
+  const showDots = colourDots(track, scene, palette);
+
+  return {
+    pane: view.pane('The RGB colour cube with the image’s colours', { name: 'cube' }),
+    update(p, o, img, samples) {
+      const u = o.unitAxis;
+      axis.set(u, 1.85, 0.6);
+      const turn = colourTurn(p.axis, p.angle, p.order, p.direction);
+      showDots(turnColours(turn, Float64Array.from(samples.flat())), samples);
+      const c = centreColour(img);
+      const c2 = turnColours(turn, Float64Array.from(c));
+      input.set([0, 0, 0], c);
+      output.set([0, 0, 0], [c2[0]!, c2[1]!, c2[2]!]);
+      arc.set(u, c, degToRad(o.effectiveAngle));
+    },
+  };
+}
+
+/** The image the parameters ask for, and its texture (made once an image; a newly picked file's replaces the last
+ * file's, which is freed). */
+function imageSource(track: Track, local: LocalState): { image(p: ColorRotationParams): RgbaImage; texture(img: RgbaImage): DataTexture } {
+  const textures = new Map<RgbaImage, DataTexture>();
+  const generatedPlaceholder = placeholder();
+  let fileImage: RgbaImage | null = null;
+  return {
+    image(p) {
+      if (p.image !== 'file') return generatedImage(p.image);
+      const picked = local.get<PickedImage>(FILE_KEY);
+      const img = picked?.image ?? generatedPlaceholder;
+      if (picked && fileImage !== img) {
+        // A new file replaces the last one: free the old texture.
+        if (fileImage) {
+          textures.get(fileImage)?.dispose();
+          textures.delete(fileImage);
+        }
+        fileImage = img;
+      }
+      return img;
+    },
+    texture(img) {
+      let t = textures.get(img);
+      if (!t) {
+        t = track(new DataTexture(new Uint8Array(img.data.buffer, img.data.byteOffset, img.data.byteLength), img.width, img.height, RGBAFormat, UnsignedByteType));
+        t.colorSpace = NoColorSpace;
+        t.magFilter = NearestFilter;
+        t.minFilter = NearestFilter;
+        t.generateMipmaps = false;
+        t.needsUpdate = true;
+        textures.set(img, t);
+      }
+      return t;
+    },
+  };
+}
+
+export function createView({ track, local }: ViewTools): DemoView<ColorRotationParams, ColorRotationOutputs> {
+  const images = imagePane(track, currentPalette());
+  const cube = cubePane(track);
+  const source = imageSource(track, local);
+  let shown: RgbaImage | null = null;
+  let samples: Vec3[] = [];
+  let lastParams: ColorRotationParams | null = null;
 
   window.__colorRotation = {
     source: () => ({ width: shown?.width ?? 0, height: shown?.height ?? 0, data: shown ? Array.from(shown.data) : [] }),
@@ -340,23 +389,21 @@ export function createView({ track, local }: ViewTools): DemoView<ColorRotationP
       const r = rotateImageCpu(shown, colourTurn(p.axis, p.angle, p.order, p.direction));
       return { width: shown.width, height: shown.height, data: Array.from(r.data), clipped: r.clipped };
     },
-    layout: () => ({ before: { ...beforeRect }, after: { ...afterRect } }),
+    layout: () => images.layout(),
   };
 
   return {
-    panes: [
-      { name: 'image', label: 'The image before and after the turn', scene: imageScene, camera: imageCamera },
-      { name: 'cube', label: 'The RGB colour cube with the image’s colours', scene: cubeScene, camera: cubeCamera, orbitTarget: cubeTarget },
-    ],
+    panes: [images.pane, cube.pane],
     update(p, o) {
       lastParams = p;
-      const img = currentImage(p);
-      if (img !== shown) showImage(img);
-      const m = o.matrix;
-      (afterMaterial.uniforms.uMatrix!.value as Matrix3).set(m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8]);
-      afterMaterial.uniforms.uBgr!.value = p.order === 'bgr';
-      afterMaterial.uniforms.uMarkClipped!.value = p.clip;
-      updateCube(p, o, img);
+      const img = source.image(p);
+      if (img !== shown) {
+        shown = img;
+        images.show(img, source.texture(img));
+        samples = sampleColours(img, MAX_SAMPLES);
+      }
+      images.turn(p, o);
+      cube.update(p, o, img, samples);
     },
     dispose() {
       if (window.__colorRotation) delete window.__colorRotation;

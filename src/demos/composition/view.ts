@@ -1,12 +1,12 @@
 // The two panes of composition, PQ and QP: each with the i, j, k axes, a faint aircraft where both
 // start, the aircraft as the two turns have left it, the axis of each turn (in the aircraft's own
 // frame the second axis moves with the aircraft during the first turn) and the arcs its nose swept.
-import { PerspectiveCamera, Scene } from 'three';
 import { scale3, type Vec3 } from '../../math/index.ts';
 import { toQuaternion } from '../../stage/adapter.ts';
-import { currentPalette, currentScheme } from '../../stage/palette.ts';
-import { Aircraft, aircraftColours, studioLights } from '../../stage/primitives/aircraft.ts';
-import { AngleArc, Arrow, axes } from '../../stage/primitives/index.ts';
+import { currentScheme } from '../../stage/palette.ts';
+import { Aircraft, aircraftColours } from '../../stage/primitives/aircraft.ts';
+import { AngleArc, Arrow } from '../../stage/primitives/index.ts';
+import { standardScene } from '../../stage/scene.ts';
 import type { DemoView } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
 import type { CompositionOutputs, CompositionParams } from './index.ts';
@@ -15,13 +15,9 @@ export const CRAFT_SIZE = 0.85;
 const AXIS_LENGTH = 1.6;
 
 export function createView({ track }: ViewTools): DemoView<CompositionParams, CompositionOutputs> {
-  const palette = currentPalette();
-  const halo = palette.background;
-
   function pane(name: 'pq' | 'qp', label: string) {
-    const scene = new Scene();
-    scene.add(studioLights());
-    scene.add(axes(track, [palette.x, palette.y, palette.z], ['i', 'j', 'k'], 1.3, halo));
+    const view = standardScene(track, { eye: [6.0, 4.0, 3.3], target: [0, 0, 0.12], axes: { length: 1.3 }, lights: true });
+    const { palette, halo } = view;
     const ghost = new Aircraft(track, aircraftColours(currentScheme(), palette.neutral), { size: CRAFT_SIZE, opacity: 0.22 });
     const craft = new Aircraft(track, aircraftColours(currentScheme(), palette.output), { size: CRAFT_SIZE, noseOnTop: true });
     // One arrow per factor, coloured and lettered by the factor (P or Q), and one arc per turn.
@@ -30,13 +26,9 @@ export function createView({ track }: ViewTools): DemoView<CompositionParams, Co
       Q: new Arrow(track, palette.accent, { radius: 0.016, headLength: 0.13, headRadius: 0.05, label: 'Q', labelHalo: halo }),
     };
     const arcs: Record<string, AngleArc> = { P: new AngleArc(track, palette.input), Q: new AngleArc(track, palette.accent) };
-    scene.add(ghost, craft, arrows.P!, arrows.Q!, arcs.P!, arcs.Q!);
-    const camera = new PerspectiveCamera(30, 1, 0.1, 100);
-    camera.up.set(0, 0, 1);
-    camera.position.set(6.0, 4.0, 3.3);
-    camera.lookAt(0, 0, 0.12);
+    view.scene.add(ghost, craft, arrows.P!, arrows.Q!, arcs.P!, arcs.Q!);
     return {
-      pane: { name, label, scene, camera, orbitTarget: [0, 0, 0.12] as Vec3, size: 'inset' as const },
+      pane: view.pane(label, { name, size: 'inset' }),
       set(q: CompositionOutputs['qLeft'], first: string, second: string, firstAxis: Vec3, secondAxis: Vec3, a1: number, a2: number, done1: number, done2: number, noseMid: Vec3) {
         toQuaternion(q, craft.quaternion);
         arrows[first]!.set([0, 0, 0], scale3(firstAxis, AXIS_LENGTH));

@@ -3,9 +3,10 @@
 // it, as complex numbers do in theirs: the conjugate is the mirror image in the real axis, the
 // inverse is the conjugate shrunk (or stretched) by 1/N², and q q⁻¹ lands on 1. Drawn flat, at the
 // scale viewScale() (the longest of 1, N and 1/N is 1.25 long), with the unit circle.
-import { BufferAttribute, BufferGeometry, Color, Group, Line, LineDashedMaterial, OrthographicCamera, Scene } from 'three';
+import { Scene } from 'three';
 import { currentPalette } from '../../stage/palette.ts';
-import { Arrow, circle, marker, textLabel } from '../../stage/primitives/index.ts';
+import { Arrow, circle, flatAxes, marker, Polyline, textLabel } from '../../stage/primitives/index.ts';
+import { flatCamera } from '../../stage/scene.ts';
 import type { DemoView } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
 import { viewScale, type ConjugateNormInverseOutputs, type ConjugateNormInverseParams } from './index.ts';
@@ -14,16 +15,8 @@ export function createView({ track }: ViewTools): DemoView<ConjugateNormInverseP
   const palette = currentPalette();
   const halo = palette.background;
   const scene = new Scene();
-  const camera = new OrthographicCamera(-1.6, 1.6, 1.6, -1.6, 0.1, 20);
-  camera.position.set(0, 0, 5);
-  camera.up.set(0, 1, 0);
-  camera.lookAt(0, 0, 0);
-
-  const world = new Group();
-  const realAxis = new Arrow(track, palette.axis, { radius: 0.008, headLength: 0.07, headRadius: 0.026 });
-  realAxis.set([-1.55, 0, 0], [1.55, 0, 0]);
-  const upAxis = new Arrow(track, palette.axis, { radius: 0.008, headLength: 0.07, headRadius: 0.026 });
-  upAxis.set([0, -1.5, 0], [0, 1.5, 0]);
+  const camera = flatCamera(1.6, 1.6, { far: 20 });
+  const planeAxes = flatAxes(track, palette.axis, 1.55, 1.5, { radius: 0.008, headLength: 0.07, headRadius: 0.026 });
   const realLabel = textLabel(track, 'real part', palette.axis, 0.16, halo);
   realLabel.position.set(1.25, -0.14, 0);
   const upLabel = textLabel(track, 'along û', palette.axis, 0.16, halo);
@@ -32,10 +25,7 @@ export function createView({ track }: ViewTools): DemoView<ConjugateNormInverseP
   const normCircle = circle(track, palette.input, 1, [0, 0, 1], 0.45);
   const unitLabel = textLabel(track, 'N = 1', palette.neutral, 0.15, halo);
 
-  const mirrorGeometry = track(new BufferGeometry());
-  const mirrorPositions = new Float32Array(6);
-  mirrorGeometry.setAttribute('position', new BufferAttribute(mirrorPositions, 3));
-  const mirror = new Line(mirrorGeometry, track(new LineDashedMaterial({ color: new Color(palette.neutral), dashSize: 0.05, gapSize: 0.04 })));
+  const mirror = new Polyline(track, palette.neutral, 2, { dash: { size: 0.05, gap: 0.04 } });
 
   const q = new Arrow(track, palette.input, { label: 'q', labelHalo: halo });
   const conj = new Arrow(track, palette.accent, { label: 'q*', labelHalo: halo });
@@ -49,8 +39,7 @@ export function createView({ track }: ViewTools): DemoView<ConjugateNormInverseP
   const zeroDot = marker(track, palette.input, 0.05);
   const zeroLabel = textLabel(track, 'q = 0: no inverse', palette.text, 0.2, halo);
   zeroLabel.position.set(0.05, 0.35, 0);
-  world.add(realAxis, upAxis, realLabel, upLabel, unit, unitLabel, normCircle, mirror, conj, q, inv, invSame, invNear, one, oneLabel, zeroDot, zeroLabel);
-  scene.add(world);
+  scene.add(planeAxes, realLabel, upLabel, unit, unitLabel, normCircle, mirror, conj, q, inv, invSame, invNear, one, oneLabel, zeroDot, zeroLabel);
 
   return {
     panes: [{ name: 'main', label: 'The plane of 1 and q’s vector part, with q, q* and q⁻¹', scene, camera }],
@@ -66,11 +55,8 @@ export function createView({ track }: ViewTools): DemoView<ConjugateNormInverseP
       conj.visible = !o.zero && v > 0;
       q.set([0, 0, 0], [q0 * k, v * k, 0]);
       conj.set([0, 0, 0], [q0 * k, -v * k, 0]);
+      mirror.set([q0 * k, v * k, -0.01], [q0 * k, -v * k, -0.01]);
       mirror.visible = !o.zero && v > 0;
-      mirrorPositions.set([q0 * k, v * k, -0.01, q0 * k, -v * k, -0.01]);
-      mirrorGeometry.getAttribute('position').needsUpdate = true;
-      mirrorGeometry.computeBoundingSphere();
-      mirror.computeLineDistances();
       // q⁻¹ = q*/N²: its scalar part along 1, its vector part along −û.
       const invTip: [number, number, number] | null = o.inverse ? [o.inverse[0] * k, -Math.hypot(o.inverse[1], o.inverse[2], o.inverse[3]) * k, 0.01] : null;
       // Closer than a label's height (0.2): drawn as one arrow. Exactly equal only for N(q) = 1 exactly.

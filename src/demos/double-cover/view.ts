@@ -4,10 +4,10 @@
 //  - "object": a hand at the angle θ over a spiral that goes round twice from 0° to 720°;
 //  - "q": the circle of q = cos(θ/2) + û sin(θ/2) in the plane of 1 and û, with q and −q on it:
 //    the quaternion goes round once from 0° to 720°, and sits at −1 when the object is back at 360°.
-import { Group, OrthographicCamera, PerspectiveCamera, Scene } from 'three';
+import { Scene } from 'three';
 import { add3, scale3, type Vec3 } from '../../math/index.ts';
-import { currentPalette } from '../../stage/palette.ts';
-import { Arrow, axes, circle, marker, textLabel, Trail } from '../../stage/primitives/index.ts';
+import { Arrow, circle, flatAxes, marker, Rod, RotationAxis, textLabel, Trail } from '../../stage/primitives/index.ts';
+import { flatCamera, standardScene } from '../../stage/scene.ts';
 import type { DemoView } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
 import type { DoubleCoverOutputs, DoubleCoverParams } from './index.ts';
@@ -21,43 +21,24 @@ const COIL_RISE = 0.24;
 export const SPIRAL_FROM = 0.42;
 export const SPIRAL_TO = 0.92;
 
-function flatCamera(): OrthographicCamera {
-  const cam = new OrthographicCamera(-1.55, 1.55, 1.55, -1.55, 0.1, 10);
-  cam.up.set(0, 1, 0);
-  cam.position.set(0, 0, 5);
-  cam.lookAt(0, 0, 0);
-  return cam;
-}
-
 export function createView({ track }: ViewTools): DemoView<DoubleCoverParams, DoubleCoverOutputs> {
-  const palette = currentPalette();
-  const halo = palette.background;
-
   // ---- main: the object in 3D
-  const scene = new Scene();
-  const camera = new PerspectiveCamera(30, 4 / 3, 0.1, 100);
-  camera.up.set(0, 0, 1);
-  camera.position.set(4.9, 3.3, 2.9);
-  camera.lookAt(0, 0, 0.2);
-  const world = new Group();
-  world.add(axes(track, [palette.x, palette.y, palette.z], ['i', 'j', 'k'], 1.4, halo));
-  const axisLine = new Arrow(track, palette.axis, { radius: 0.012, headLength: 0.12, headRadius: 0.04, label: 'u', labelHalo: halo });
-  const axisTail = new Arrow(track, palette.axis, { radius: 0.012, headLength: 0.001, headRadius: 0.012, opacity: 0.5 });
+  const view = standardScene(track, { eye: [4.9, 3.3, 2.9], target: [0, 0, 0.2] });
+  const { palette, halo } = view;
+  const axis = new RotationAxis(track, palette.axis, { labelHalo: halo });
   // The faint copy is thinner than the object, so that when the object is back it lies inside it.
   const ghostP = new Arrow(track, palette.neutral, { radius: 0.02, headLength: 0.16, headRadius: 0.05, opacity: 0.4 });
   const ghostS = new Arrow(track, palette.neutral, { radius: 0.02, headLength: 0.13, headRadius: 0.05, opacity: 0.4 });
   const pointer = new Arrow(track, palette.output, { radius: 0.035, headLength: 0.2, label: 'p', labelHalo: halo });
   const side = new Arrow(track, palette.accent, { radius: 0.035, headLength: 0.16, label: 's', labelHalo: halo });
   const coil = new Trail(track, palette.output, 400);
-  world.add(axisTail, axisLine, ghostP, ghostS, coil, pointer, side);
-  scene.add(world);
+  view.scene.add(axis, ghostP, ghostS, coil, pointer, side);
 
   // ---- inset: the object's angle θ on a dial
   const dialScene = new Scene();
-  const dialCamera = flatCamera();
+  const dialCamera = flatCamera(1.55);
   const dialCircle = circle(track, palette.neutral, 1, [0, 0, 1], 0.6);
-  const zeroTick = new Arrow(track, palette.neutral, { radius: 0.012, headLength: 0.001, headRadius: 0.012 });
-  zeroTick.set([0.9, 0, 0], [1.12, 0, 0]);
+  const zeroTick = new Rod(track, palette.neutral).set([0.9, 0, 0], [1.12, 0, 0]);
   const zeroLabel = textLabel(track, '0°', palette.text, 0.22, halo);
   zeroLabel.position.set(1.2, -0.24, 0);
   const spiral = new Trail(track, palette.output, 400);
@@ -66,13 +47,10 @@ export function createView({ track }: ViewTools): DemoView<DoubleCoverParams, Do
 
   // ---- inset: q and −q on their circle
   const qScene = new Scene();
-  const qCamera = flatCamera();
+  const qCamera = flatCamera(1.55);
   const qCircle = circle(track, palette.neutral, 1, [0, 0, 1], 0.6);
   // The real axis (q0) and the û axis; their names sit inside the circle, q's labels outside it.
-  const realAxis = new Arrow(track, palette.neutral, { radius: 0.01, headLength: 0.08, headRadius: 0.03 });
-  realAxis.set([-1.3, 0, 0], [1.3, 0, 0]);
-  const uAxis = new Arrow(track, palette.neutral, { radius: 0.01, headLength: 0.08, headRadius: 0.03 });
-  uAxis.set([0, -1.3, 0], [0, 1.3, 0]);
+  const planeAxes = flatAxes(track, palette.neutral, 1.3, 1.3, { radius: 0.01, headLength: 0.08, headRadius: 0.03 });
   const plusOne = textLabel(track, '1', palette.text, 0.22, halo);
   plusOne.position.set(0.84, -0.17, 0);
   const minusOne = textLabel(track, '−1', palette.text, 0.22, halo);
@@ -84,18 +62,17 @@ export function createView({ track }: ViewTools): DemoView<DoubleCoverParams, Do
   const otherMarker = marker(track, palette.neutral, 0.07);
   const labelQ = { output: textLabel(track, 'q', palette.output, 0.24, halo), neutral: textLabel(track, 'q', palette.neutral, 0.24, halo) };
   const labelMinus = { output: textLabel(track, '−q', palette.output, 0.24, halo), neutral: textLabel(track, '−q', palette.neutral, 0.24, halo) };
-  qScene.add(qCircle, realAxis, uAxis, plusOne, minusOne, uName, qArc, otherMarker, usedMarker, labelQ.output, labelQ.neutral, labelMinus.output, labelMinus.neutral);
+  qScene.add(qCircle, planeAxes, plusOne, minusOne, uName, qArc, otherMarker, usedMarker, labelQ.output, labelQ.neutral, labelMinus.output, labelMinus.neutral);
 
   return {
     panes: [
-      { name: 'main', label: '3D view of the turning object (faint: where it started)', scene, camera, orbitTarget: [0, 0, 0.2] },
+      view.pane('3D view of the turning object (faint: where it started)'),
       { name: 'dial', label: 'The object: θ', scene: dialScene, camera: dialCamera, size: 'inset' },
       { name: 'q', label: 'q = cos(θ/2) + û sin(θ/2)', scene: qScene, camera: qCamera, size: 'inset' },
     ],
     update(p, o) {
       const u = o.unitAxis;
-      axisLine.set([0, 0, 0], scale3(u, 1.55));
-      axisTail.set([0, 0, 0], scale3(u, -1.55));
+      axis.set(u, 1.55);
       ghostP.set([0, 0, 0], scale3(o.start, POINTER));
       ghostS.set([0, 0, 0], scale3(o.side, SIDE));
       pointer.set([0, 0, 0], scale3(o.w, POINTER));

@@ -10,17 +10,16 @@ import {
   Mesh,
   MeshBasicMaterial,
   MeshLambertMaterial,
-  PerspectiveCamera,
-  Scene,
   Sprite,
   TorusGeometry,
   Vector3,
 } from 'three';
 import { degToRad, type Vec3 } from '../../math/index.ts';
 import { toQuaternion, toVector3 } from '../../stage/adapter.ts';
-import { currentPalette, currentScheme } from '../../stage/palette.ts';
-import { Aircraft, aircraftColours, studioLights } from '../../stage/primitives/aircraft.ts';
-import { Arrow, axes, circle, textLabel, type Track } from '../../stage/primitives/index.ts';
+import { currentScheme } from '../../stage/palette.ts';
+import { Aircraft, aircraftColours } from '../../stage/primitives/aircraft.ts';
+import { circle, RotationAxis, textLabel, type Track } from '../../stage/primitives/index.ts';
+import { standardScene, type StandardSceneOptions } from '../../stage/scene.ts';
 import type { DemoView } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
 import { axisOf, type GimbalLockOutputs, type GimbalLockParams } from './index.ts';
@@ -85,23 +84,17 @@ function disposeLabel(sprite: Sprite): void {
   sprite.removeFromParent();
 }
 
-function camera(): PerspectiveCamera {
-  const c = new PerspectiveCamera(30, 4 / 3, 0.1, 100);
-  c.up.set(0, 0, 1);
-  c.position.set(5.2, 4.3, 2.2);
-  c.lookAt(0, 0, 0);
-  return c;
-}
+/** Both panes see their aircraft from the same place, lit. */
+const PANE_SCENE: StandardSceneOptions = { eye: [5.2, 4.3, 2.2], lights: true };
 
 export function createView({ track }: ViewTools): DemoView<GimbalLockParams, GimbalLockOutputs> {
-  const palette = currentPalette();
-  const halo = palette.background;
+  // ---- pane 1: the gimbals
+  const gimbalView = standardScene(track, { ...PANE_SCENE, axes: false });
+  const { palette, halo } = gimbalView;
+  const gimbalScene = gimbalView.scene;
   const colourOf: Record<string, string> = { X: palette.x, Y: palette.y, Z: palette.z };
   const craftColours = aircraftColours(currentScheme(), palette.accent);
 
-  // ---- pane 1: the gimbals
-  const gimbalScene = new Scene();
-  gimbalScene.add(studioLights());
   const outer = new Group();
   const middle = new Group();
   const inner = new Group();
@@ -121,9 +114,8 @@ export function createView({ track }: ViewTools): DemoView<GimbalLockParams, Gim
   const blockMaterial = track(new MeshLambertMaterial({ color: new Color(palette.neutral) }));
   const blocks = [new Mesh(blockGeometry, blockMaterial), new Mesh(blockGeometry, blockMaterial)];
   const rods = [new AxisRod(track, r1 + 0.55), new AxisRod(track, r1 + 0.42), new AxisRod(track, r1 + 0.3)] as const;
-  const lost = new Arrow(track, palette.accent, { radius: 0.014, headLength: 0.13, headRadius: 0.045, label: 'lost', labelHalo: halo });
-  const lostTail = new Arrow(track, palette.accent, { radius: 0.014, headLength: 0.001, headRadius: 0.014, opacity: 0.6 });
-  gimbalScene.add(outer, stand, ...blocks, ...rods, lost, lostTail);
+  const lost = new RotationAxis(track, palette.accent, { radius: 0.014, headLength: 0.13, headRadius: 0.045, label: 'lost', labelHalo: halo, tailOpacity: 0.6 });
+  gimbalScene.add(outer, stand, ...blocks, ...rods, lost);
   let builtOrder = '';
   let labels: Sprite[] = [];
 
@@ -164,17 +156,16 @@ export function createView({ track }: ViewTools): DemoView<GimbalLockParams, Gim
   }
 
   // ---- pane 2: the quaternion
-  const quatScene = new Scene();
-  quatScene.add(studioLights());
-  quatScene.add(axes(track, [palette.x, palette.y, palette.z], ['x', 'y', 'z'], 1.45, halo));
+  const quatView = standardScene(track, { ...PANE_SCENE, axes: { letters: ['x', 'y', 'z'], length: 1.45 } });
+  const quatScene = quatView.scene;
   quatScene.add(circle(track, palette.x, 1.2, [1, 0, 0], 0.35), circle(track, palette.y, 1.2, [0, 1, 0], 0.35), circle(track, palette.z, 1.2, [0, 0, 1], 0.35));
   const quatCraft = new Aircraft(track, craftColours, { size: AIRCRAFT_SIZE, noseOnTop: true });
   quatScene.add(quatCraft);
 
   return {
     panes: [
-      { name: 'gimbal', label: 'Euler angles: three gimbal rings', scene: gimbalScene, camera: camera(), orbitTarget: [0, 0, 0], size: 'inset' },
-      { name: 'quaternion', label: 'One quaternion, turned about world axes', scene: quatScene, camera: camera(), orbitTarget: [0, 0, 0], size: 'inset' },
+      gimbalView.pane('Euler angles: three gimbal rings', { name: 'gimbal', size: 'inset' }),
+      quatView.pane('One quaternion, turned about world axes', { name: 'quaternion', size: 'inset' }),
     ],
     update(p, o) {
       if (p.order !== builtOrder) configure(p.order);
@@ -187,11 +178,8 @@ export function createView({ track }: ViewTools): DemoView<GimbalLockParams, Gim
       rods[1].set(o.axisMiddle, colours[1]!);
       rods[2].set(o.axisInner, colours[2]!);
       const showLost = o.state !== 'free';
-      lost.visible = lostTail.visible = showLost;
-      if (showLost) {
-        lost.set([0, 0, 0], [o.lostAxis[0] * 1.6, o.lostAxis[1] * 1.6, o.lostAxis[2] * 1.6]);
-        lostTail.set([0, 0, 0], [-o.lostAxis[0] * 1.6, -o.lostAxis[1] * 1.6, -o.lostAxis[2] * 1.6]);
-      }
+      lost.visible = showLost;
+      if (showLost) lost.set(o.lostAxis, 1.6);
       toQuaternion(o.q, quatCraft.quaternion);
     },
   };

@@ -1,10 +1,10 @@
 // The 3D view of ijk-table: the i, j, k axes; the left factor (purple, "left") and the right factor
 // (teal, "right") as arrows; their product (orange) with its equation; the right-hand curl from the
 // left factor to the right one about the product; and the cycle i → j → k → i through the axis tips.
-import { Color, ConeGeometry, Group, Mesh, MeshBasicMaterial, PerspectiveCamera, Quaternion, Scene, Sprite, Vector3 } from 'three';
+import { Color, ConeGeometry, Mesh, MeshBasicMaterial, Quaternion, Sprite, Vector3 } from 'three';
 import type { Vec3 } from '../../math/index.ts';
-import { currentPalette } from '../../stage/palette.ts';
-import { AngleArc, Arrow, axes, marker, textLabel, type Track } from '../../stage/primitives/index.ts';
+import { AngleArc, Arrow, marker, textLabel, type Track } from '../../stage/primitives/index.ts';
+import { standardScene } from '../../stage/scene.ts';
 import type { DemoView } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
 import { productName, UNITS, unitProduct, unitText, type IjkTableOutputs, type IjkTableParams } from './index.ts';
@@ -29,28 +29,20 @@ function pointHead(mesh: Mesh, at: Vector3, dir: Vector3): void {
 }
 
 export function createView({ track }: ViewTools): DemoView<IjkTableParams, IjkTableOutputs> {
-  const palette = currentPalette();
-  const halo = palette.background;
-  const scene = new Scene();
-  const camera = new PerspectiveCamera(30, 4 / 3, 0.1, 100);
-  camera.up.set(0, 0, 1);
-  camera.position.set(4.5, 3.3, 3.0);
-  camera.lookAt(0.1, 0.1, 0.3);
-
-  const world = new Group();
-  world.add(axes(track, [palette.x, palette.y, palette.z], ['i', 'j', 'k'], 1.42, halo));
+  const view = standardScene(track, { eye: [4.5, 3.3, 3.0], target: [0.1, 0.1, 0.3], axes: { length: 1.42 } });
+  const { palette, halo, scene } = view;
 
   // The cycle i → j → k → i: the circle through the three tips, three heads along it.
   const n = new Vector3(1, 1, 1).normalize();
   const centre = new Vector3(1, 1, 1).multiplyScalar(1 / 3);
   const ring = new AngleArc(track, palette.neutral);
   ring.set([1, 1, 1], [1, 0, 0], Math.PI * 2);
-  world.add(ring);
+  scene.add(ring);
   for (const deg of [60, 180, 300]) {
     const r = new Vector3(1, 0, 0).sub(centre).applyAxisAngle(n, (deg * Math.PI) / 180);
     const cone = head(track, palette.neutral, 0.06);
     pointHead(cone, centre.clone().add(r), new Vector3().crossVectors(n, r));
-    world.add(cone);
+    scene.add(cone);
   }
 
   const left = new Arrow(track, palette.input, { radius: 0.03 });
@@ -68,14 +60,13 @@ export function createView({ track }: ViewTools): DemoView<IjkTableParams, IjkTa
       const { sign, unit } = unitProduct(a, b);
       const s = textLabel(track, `${productName(a, b)} = ${unitText(sign, unit)}`, palette.output, 0.19, halo);
       labels.set(`${a}${b}`, s);
-      world.add(s);
+      scene.add(s);
     }),
   );
-  world.add(left, right, leftLabel, rightLabel, product, curl, curlHead, origin);
-  scene.add(world);
+  scene.add(left, right, leftLabel, rightLabel, product, curl, curlHead, origin);
 
   return {
-    panes: [{ name: 'main', label: '3D view of the product on the i, j, k axes', scene, camera, orbitTarget: [0.1, 0.1, 0.3] }],
+    panes: [view.pane('3D view of the product on the i, j, k axes')],
     update(p, o) {
       const a = UNITS.indexOf(p.row);
       const b = UNITS.indexOf(p.col);

@@ -3,27 +3,12 @@
 // dots fast), a marker of its own shape for each method at the current t, the long way round
 // (dashed) when B's quaternion had to be negated and that way is longer, and the aircraft turned
 // by the chosen method.
-import {
-  BoxGeometry,
-  BufferAttribute,
-  BufferGeometry,
-  Color,
-  InstancedMesh,
-  Line,
-  LineBasicMaterial,
-  LineDashedMaterial,
-  Matrix4,
-  Mesh,
-  MeshBasicMaterial,
-  OctahedronGeometry,
-  PerspectiveCamera,
-  Scene,
-  SphereGeometry,
-} from 'three';
+import { BoxGeometry, BufferGeometry, Color, InstancedMesh, Matrix4, Mesh, MeshBasicMaterial, OctahedronGeometry, SphereGeometry } from 'three';
 import { toQuaternion } from '../../stage/adapter.ts';
-import { currentPalette, currentScheme } from '../../stage/palette.ts';
-import { Aircraft, aircraftColours, studioLights } from '../../stage/primitives/aircraft.ts';
-import { Arrow, axes, marker, textLabel, unitSphere, type Track } from '../../stage/primitives/index.ts';
+import { currentScheme } from '../../stage/palette.ts';
+import { Aircraft, aircraftColours } from '../../stage/primitives/aircraft.ts';
+import { marker, Polyline, Rod, textLabel, unitSphere } from '../../stage/primitives/index.ts';
+import { standardScene } from '../../stage/scene.ts';
 import type { DemoView } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
 import { METHODS, PATH_POINTS, noseOf, pathOf, type InterpolationOutputs, type InterpolationParams, type Method } from './index.ts';
@@ -32,42 +17,16 @@ const CRAFT_SIZE = 0.6;
 /** Dots every 0.05 of t. */
 const DOT_EVERY = (PATH_POINTS - 1) / 20;
 
-/** A polyline of a fixed number of points, rewritten in place. */
-class PathLine extends Line {
-  private readonly positions: Float32Array;
-  constructor(track: Track, points: number, material: LineBasicMaterial | LineDashedMaterial) {
-    const positions = new Float32Array(points * 3);
-    const geometry = track(new BufferGeometry());
-    geometry.setAttribute('position', new BufferAttribute(positions, 3));
-    super(geometry, material);
-    this.positions = positions;
-    this.frustumCulled = false;
-  }
-  setPoints(flat: readonly number[]): this {
-    const n = Math.min(flat.length, this.positions.length);
-    this.visible = n >= 6;
-    for (let i = 0; i < n; i++) this.positions[i] = flat[i]!;
-    this.geometry.setDrawRange(0, n / 3);
-    (this.geometry.getAttribute('position') as BufferAttribute).needsUpdate = true;
-    if (this.material instanceof LineDashedMaterial) this.computeLineDistances();
-    return this;
-  }
-}
-
 export function createView({ track }: ViewTools): DemoView<InterpolationParams, InterpolationOutputs> {
-  const palette = currentPalette();
-  const halo = palette.background;
+  const view = standardScene(track, { eye: [4.2, -2.2, 2.25], axes: { letters: ['x', 'y', 'z'] }, lights: true });
+  const { palette, halo, scene } = view;
   const colour: Record<Method, string> = { slerp: palette.output, nlerp: palette.accent, euler: palette.input };
-  const scene = new Scene();
-  scene.add(studioLights());
-  scene.add(axes(track, [palette.x, palette.y, palette.z], ['x', 'y', 'z'], 1.4, halo));
   scene.add(unitSphere(track, palette.neutral));
 
   // The aircraft sits inside the sphere; a thin pointer carries its nose direction out to the sphere.
   const craft = new Aircraft(track, aircraftColours(currentScheme(), palette.neutral), { size: CRAFT_SIZE });
   craft.nose.visible = false;
-  const pointer = new Arrow(track, palette.axis, { radius: 0.007, headLength: 0.001, headRadius: 0.007, opacity: 0.7 });
-  pointer.set([CRAFT_SIZE, 0, 0], [1, 0, 0]);
+  const pointer = new Rod(track, palette.axis, { radius: 0.007, opacity: 0.7 }).set([CRAFT_SIZE, 0, 0], [1, 0, 0]);
   craft.add(pointer);
   scene.add(craft);
 
@@ -81,8 +40,7 @@ export function createView({ track }: ViewTools): DemoView<InterpolationParams, 
   const labelCenter: Record<Method, [number, number]> = { slerp: [-0.12, 0.5], nlerp: [1.12, 0.5], euler: [0.5, -0.45] };
   const dotMatrix = new Matrix4();
   const parts = METHODS.map((m) => {
-    const lineMaterial = track(new LineBasicMaterial({ color: new Color(colour[m]), transparent: true, opacity: 0.9 }));
-    const line = new PathLine(track, PATH_POINTS, lineMaterial);
+    const line = new Polyline(track, colour[m], PATH_POINTS, { opacity: 0.9 });
     // The instanced mesh is tracked too: its dispose() frees the per-instance matrices.
     const dots = track(new InstancedMesh(track(new SphereGeometry(0.02, 10, 6)), track(new MeshBasicMaterial({ color: new Color(colour[m]) })), 21));
     dots.frustumCulled = false;
@@ -94,11 +52,7 @@ export function createView({ track }: ViewTools): DemoView<InterpolationParams, 
     return { m, line, dots, mark, label };
   });
 
-  const longLine = new PathLine(
-    track,
-    PATH_POINTS,
-    track(new LineDashedMaterial({ color: new Color(palette.neutral), dashSize: 0.06, gapSize: 0.05 })),
-  );
+  const longLine = new Polyline(track, palette.neutral, PATH_POINTS, { dash: { size: 0.06, gap: 0.05 } });
   const longLabel = textLabel(track, 'long way', palette.neutral, 0.15, halo);
   scene.add(longLine, longLabel);
 
@@ -110,13 +64,8 @@ export function createView({ track }: ViewTools): DemoView<InterpolationParams, 
     return { m, l };
   });
 
-  const camera = new PerspectiveCamera(30, 4 / 3, 0.1, 100);
-  camera.up.set(0, 0, 1);
-  camera.position.set(4.2, -2.2, 2.25);
-  camera.lookAt(0, 0, 0);
-
   return {
-    panes: [{ name: 'main', label: 'The unit sphere with the nose paths of the three methods', scene, camera, orbitTarget: [0, 0, 0] }],
+    panes: [view.pane('The unit sphere with the nose paths of the three methods')],
     update(p, o) {
       for (const part of parts) {
         const path = pathOf(o, part.m);

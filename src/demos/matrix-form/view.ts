@@ -1,10 +1,10 @@
 // The 3D view of matrix-form: the axes, the axis u, the vector v, and eq. 11's three terms drawn head
 // to tail, t1 = v(2q0² − 1) from the origin, t2 = 2(q⃗·v)q⃗ from the tip of t1, t3 = ±2q0(q⃗×v) from
 // the tip of t2, ending at the tip of w = Q v Q*, which is drawn from the origin as well.
-import { Group, PerspectiveCamera, Scene } from 'three';
 import { add3, length3, normalize3, scale3, sub3, type Vec3 } from '../../math/index.ts';
-import { currentPalette, currentScheme } from '../../stage/palette.ts';
-import { Arrow, axes, textLabel } from '../../stage/primitives/index.ts';
+import { currentScheme } from '../../stage/palette.ts';
+import { Arrow, RotationAxis, textLabel } from '../../stage/primitives/index.ts';
+import { setZoom, standardScene } from '../../stage/scene.ts';
 import type { DemoView } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
 import type { MatrixFormOutputs, MatrixFormParams } from './index.ts';
@@ -16,43 +16,27 @@ export const TERM_COLOURS = {
 } as const;
 
 export function createView({ track }: ViewTools): DemoView<MatrixFormParams, MatrixFormOutputs> {
-  const palette = currentPalette();
+  const view = standardScene(track, { eye: [5.0, 3.3, 2.9], target: [0, 0, 0.15] });
+  const { palette, halo } = view;
   const colours = TERM_COLOURS[currentScheme()];
-  const halo = palette.background;
-  const scene = new Scene();
-  const camera = new PerspectiveCamera(30, 4 / 3, 0.1, 100);
-  camera.up.set(0, 0, 1);
-  camera.position.set(5.0, 3.3, 2.9);
-  camera.lookAt(0, 0, 0.15);
-
-  const world = new Group();
-  world.add(axes(track, [palette.x, palette.y, palette.z], ['i', 'j', 'k'], 1.4, halo));
-  const axisLine = new Arrow(track, palette.axis, { radius: 0.012, headLength: 0.12, headRadius: 0.04, label: 'u', labelHalo: halo });
-  const axisTail = new Arrow(track, palette.axis, { radius: 0.012, headLength: 0.001, headRadius: 0.012, opacity: 0.5 });
+  const axis = new RotationAxis(track, palette.axis, { labelHalo: halo });
   const input = new Arrow(track, palette.input, { label: 'v', labelHalo: halo });
   const output = new Arrow(track, palette.output, { label: 'w', labelHalo: halo });
   // Thicker than v's arrow: t1 = v(2q0² − 1) lies along v and must show around it.
   const terms = colours.map((c) => new Arrow(track, c, { radius: 0.032, headLength: 0.13, headRadius: 0.085 }));
   const labels = colours.map((c, i) => textLabel(track, `t${'₁₂₃'[i]}`, c, 0.2, halo));
-  world.add(axisTail, axisLine, input, output, ...terms, ...labels);
-  scene.add(world);
+  view.scene.add(axis, input, output, ...terms, ...labels);
 
   return {
-    panes: [{ name: 'main', label: '3D view of the three terms adding up to w', scene, camera, orbitTarget: [0, 0, 0.15] }],
+    panes: [view.pane('3D view of the three terms adding up to w')],
     update(p, o) {
       const u = o.unitAxis;
-      const reach = Math.max(1.5, length3(p.v) + 0.3);
-      axisLine.set([0, 0, 0], scale3(u, reach));
-      axisTail.set([0, 0, 0], scale3(u, -reach));
+      axis.set(u, Math.max(1.5, length3(p.v) + 0.3));
       input.set([0, 0, 0], p.v);
       output.set([0, 0, 0], o.w);
       // Zoom out (without moving the camera, so that orbiting is not disturbed) when the path is long.
       const extent = Math.max(1.5, length3(p.v), length3(o.afterT1), length3(o.afterT2));
-      const zoom = Math.min(1, 1.5 / extent);
-      if (Math.abs(camera.zoom - zoom) > 1e-9) {
-        camera.zoom = zoom;
-        camera.updateProjectionMatrix();
-      }
+      setZoom(view.camera, Math.min(1, 1.5 / extent));
       const starts: Vec3[] = [[0, 0, 0], o.afterT1, o.afterT2];
       const ends: Vec3[] = [o.afterT1, o.afterT2, o.w];
       // Labels sit beside the middle of each term, pushed away from the middle of the whole path.

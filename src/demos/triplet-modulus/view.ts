@@ -3,10 +3,9 @@
 // tip must reach. For triplets the tip misses it (the gap is drawn in teal). With the fourth unit the
 // product has a k part, a fourth direction at right angles to the other three; it is drawn at right
 // angles to the (1, i, j) part, and the hypotenuse then ends exactly on the sphere (Pythagoras).
-import { Group, PerspectiveCamera, Scene } from 'three';
 import { cross, length3, normalize3, scale3, type Vec3 } from '../../math/index.ts';
-import { currentPalette } from '../../stage/palette.ts';
-import { Arrow, axes, marker, textLabel, unitSphere } from '../../stage/primitives/index.ts';
+import { Arrow, marker, Rod, textLabel, unitSphere } from '../../stage/primitives/index.ts';
+import { standardScene } from '../../stage/scene.ts';
 import type { DemoView } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
 import type { TripletModulusOutputs, TripletModulusParams } from './index.ts';
@@ -21,13 +20,8 @@ export function kDirection(part: Vec3): Vec3 {
 }
 
 export function createView({ track }: ViewTools): DemoView<TripletModulusParams, TripletModulusOutputs> {
-  const palette = currentPalette();
-  const halo = palette.background;
-  const scene = new Scene();
-  const camera = new PerspectiveCamera(30, 4 / 3, 0.1, 100);
-  camera.up.set(0, 0, 1);
-  camera.position.set(...CAMERA);
-  camera.lookAt(0, 0, 0);
+  const view = standardScene(track, { eye: CAMERA, axes: { letters: ['1', 'i', 'j'], length: 1.45 } });
+  const { palette, halo } = view;
 
   const sphere = unitSphere(track, palette.neutral, 1);
   const sphereLabel = textLabel(track, 'radius |z1| |z2|', palette.neutral, 0.15, halo);
@@ -36,22 +30,18 @@ export function createView({ track }: ViewTools): DemoView<TripletModulusParams,
 
   const product = new Arrow(track, palette.output, { label: 'z1 z2', labelHalo: halo });
   const part = new Arrow(track, palette.output, { label: '1, i, j part', labelHalo: halo });
-  const gap = new Arrow(track, palette.accent, { radius: 0.012, headLength: 0.001, headRadius: 0.012 });
+  const gap = new Rod(track, palette.accent);
   const target = marker(track, palette.accent, 0.05);
   const kPart = new Arrow(track, palette.input, { radius: 0.02, label: 'k part', labelHalo: halo });
-  const hypotenuse = new Arrow(track, palette.input, { radius: 0.01, headLength: 0.001, headRadius: 0.01, opacity: 0.7 });
+  const hypotenuse = new Rod(track, palette.input, { radius: 0.01, opacity: 0.7 });
   const onSphere = marker(track, palette.input, 0.05);
   const zeroLabel = textLabel(track, 'z1 z2 = 0', palette.text, 0.18, halo);
   // The negative half of each axis, faint: the product often lands there.
-  const tails = [0, 1, 2].map(() => new Arrow(track, palette.neutral, { radius: 0.006, headLength: 0.001, headRadius: 0.006, opacity: 0.6 }));
-  tails.forEach((t, i) => t.set([0, 0, 0], [i === 0 ? -1.45 : 0, i === 1 ? -1.45 : 0, i === 2 ? -1.45 : 0]));
-  const world = new Group();
-  world.add(...tails);
-  world.add(axes(track, [palette.x, palette.y, palette.z], ['1', 'i', 'j'], 1.45, halo), sphere, gap, target, hypotenuse, product, part, kPart, onSphere, zeroLabel);
-  scene.add(world);
+  const tails = [0, 1, 2].map((i) => new Rod(track, palette.neutral, { radius: 0.006, opacity: 0.6 }).set([0, 0, 0], [i === 0 ? -1.45 : 0, i === 1 ? -1.45 : 0, i === 2 ? -1.45 : 0]));
+  view.scene.add(...tails, sphere, gap, target, hypotenuse, product, part, kPart, onSphere, zeroLabel);
 
   return {
-    panes: [{ name: 'main', label: '3D view of the product against the sphere of radius |z₁||z₂|', scene, camera, orbitTarget: [0, 0, 0] }],
+    panes: [view.pane('3D view of the product against the sphere of radius |z₁||z₂|')],
     update(p, o) {
       const radius = Math.sqrt(o.lhs);
       const k = radius > 0 ? 1 / radius : 1;

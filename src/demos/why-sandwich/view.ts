@@ -5,40 +5,27 @@
 // also stretches (a non-unit Q) shows the two parts apart: the arc of the turn alone, from v's tip to
 // the tip of v turned (N v, marked by a dot in v's colour), then a dashed line along that vector from
 // there to w = s N v, the stretch (or shrink) by the factor s.
-import { BufferAttribute, BufferGeometry, Color, Group, Line, LineDashedMaterial, PerspectiveCamera, Scene } from 'three';
 import { length3, scale3 } from '../../math/index.ts';
-import { currentPalette } from '../../stage/palette.ts';
-import { AngleArc, Arrow, axes, marker } from '../../stage/primitives/index.ts';
+import { AngleArc, Arrow, marker, Polyline } from '../../stage/primitives/index.ts';
+import { setZoom, standardScene } from '../../stage/scene.ts';
 import type { DemoView } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
 import type { WhySandwichOutputs, WhySandwichParams } from './index.ts';
 
 export function createView({ track }: ViewTools): DemoView<WhySandwichParams, WhySandwichOutputs> {
-  const palette = currentPalette();
-  const halo = palette.background;
-  const scene = new Scene();
-  const camera = new PerspectiveCamera(30, 4 / 3, 0.1, 100);
-  camera.up.set(0, 0, 1);
-  camera.position.set(4.3, 2.9, 2.6);
-  camera.lookAt(0, 0, 0.2);
-
-  const world = new Group();
-  world.add(axes(track, [palette.x, palette.y, palette.z], ['i', 'j', 'k'], 1.4, halo));
+  const view = standardScene(track, { eye: [4.3, 2.9, 2.6], target: [0, 0, 0.2] });
+  const { palette, halo } = view;
   const qArrow = new Arrow(track, palette.axis, { radius: 0.014, headLength: 0.12, headRadius: 0.04, label: 'q', labelHalo: halo });
   const input = new Arrow(track, palette.input, { label: 'v', labelHalo: halo });
   const w = new Arrow(track, palette.output, { label: 'w', labelHalo: halo });
   const partial = new Arrow(track, palette.output, { label: 'vector part', labelHalo: halo, opacity: 0.55 });
   const arc = new AngleArc(track, palette.output);
   const turnedTip = marker(track, palette.input);
-  const stretchPositions = new Float32Array(6);
-  const stretchGeometry = track(new BufferGeometry());
-  stretchGeometry.setAttribute('position', new BufferAttribute(stretchPositions, 3));
-  const stretch = new Line(stretchGeometry, track(new LineDashedMaterial({ color: new Color(palette.output), dashSize: 0.06, gapSize: 0.04 })));
-  world.add(qArrow, arc, stretch, turnedTip, input, w, partial);
-  scene.add(world);
+  const stretch = new Polyline(track, palette.output, 2, { dash: { size: 0.06, gap: 0.04 } });
+  view.scene.add(qArrow, arc, stretch, turnedTip, input, w, partial);
 
   return {
-    panes: [{ name: 'main', label: '3D view of v, the vector part q of Q, and the product', scene, camera, orbitTarget: [0, 0, 0.2] }],
+    panes: [view.pane('3D view of v, the vector part q of Q, and the product')],
     update(p, o) {
       const qv: [number, number, number] = [o.q[1], o.q[2], o.q[3]];
       qArrow.set([0, 0, 0], qv);
@@ -59,21 +46,14 @@ export function createView({ track }: ViewTools): DemoView<WhySandwichParams, Wh
       if (stretches) {
         const t = o.effectTurned;
         turnedTip.position.set(t[0], t[1], t[2]);
-        stretchPositions.set([t[0], t[1], t[2], vec[0], vec[1], vec[2]]);
-        (stretchGeometry.getAttribute('position') as BufferAttribute).needsUpdate = true;
-        stretchGeometry.computeBoundingSphere();
-        stretch.computeLineDistances();
+        stretch.set(t, vec);
       }
       // Keep a very long q⃗ (a large free Q) from leaving the picture, and zoom out (without moving
       // the camera, so that orbiting is not disturbed) when v or the result is long.
       const len = length3(qv);
       if (len > 2.2) qArrow.set([0, 0, 0], scale3(qv, 2.2 / len));
       const extent = Math.max(1.5, length3(p.v), length3(vec), Math.min(len, 2.2));
-      const zoom = Math.min(1, 1.45 / extent);
-      if (Math.abs(camera.zoom - zoom) > 1e-9) {
-        camera.zoom = zoom;
-        camera.updateProjectionMatrix();
-      }
+      setZoom(view.camera, Math.min(1, 1.45 / extent));
     },
   };
 }

@@ -3,21 +3,19 @@
 // tail fin up along +z (the same x, y, z as the scene's axes when the aircraft is not turned).
 // The wings' upper surfaces are light and their undersides dark, so up and down read at a glance.
 // The nose tip carries an unlit marker (flat colour, optionally drawn on top) that a demo can
-// track and a test can find: its centre is at (size, 0, 0) in the aircraft's own frame.
-// Also: studioLights(), the ambient + directional pair the lit parts need.
+// track and a test can find: its centre is at (size, 0, 0) in the aircraft's own frame. Its lit parts need
+// lights: standardScene's (src/stage/scene.ts, studioLights).
 import {
-  AmbientLight,
   BoxGeometry,
   Color,
   ConeGeometry,
-  DirectionalLight,
   Group,
   Mesh,
   MeshBasicMaterial,
   MeshLambertMaterial,
   SphereGeometry,
 } from 'three';
-import type { Track } from './index.ts';
+import type { Track } from './track.ts';
 
 export interface AircraftColours {
   /** Fuselage, fin and the wings' upper surfaces. */
@@ -89,19 +87,6 @@ export class Aircraft extends Group {
     if (noseTop) this.nose.renderOrder = 8;
     this.add(this.nose);
   }
-}
-
-/** Soft light for the lit (Lambert) parts: an ambient fill and a key light from above and in front. */
-export function studioLights(): Group {
-  const group = new Group();
-  group.add(new AmbientLight(0xffffff, 1.6));
-  const key = new DirectionalLight(0xffffff, 1.9);
-  key.position.set(3, 1.5, 5);
-  group.add(key);
-  const fill = new DirectionalLight(0xffffff, 0.6);
-  fill.position.set(-3, -2, -1);
-  group.add(fill);
-  return group;
 }
 
 /** The aircraft's colours for a palette's scheme (light parts on a light page, and the reverse). */

@@ -3,7 +3,7 @@
 import { Group, PerspectiveCamera, Sprite, Vector3, Vector4 } from 'three';
 import type { WebGLRenderer } from 'three';
 import { describe, expect, it } from 'vitest';
-import { keepReadable, MIN_LABEL_CSS_PX, setLabelAnchor } from '../../../src/stage/primitives/index.ts';
+import { keepReadable, MIN_LABEL_CSS_PX, setLabelAnchor } from '../../../src/stage/primitives/label-layout.ts';
 
 const FONT_SHARE = 64 / 88; // textLabel's font size over its canvas height
 
