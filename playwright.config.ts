@@ -30,16 +30,19 @@ export default defineConfig({
     trace: 'off',
     screenshot: 'off',
   },
-  // The built site three ways: plainly (PORT), under a course site's sub-folder (PORT + 5), and
-  // with a strict Content-Security-Policy (PORT + 6); tests/e2e/fixtures.ts knows these offsets.
+  // The built site three ways, each served by `vite preview` (vite.config.ts: gzip, nosniff, a 404 for a
+  // missing file): plainly (PORT), under a course site's sub-folder (PORT + 5, `--base`), and with a
+  // strict Content-Security-Policy (PORT + 6, `--mode csp`); tests/e2e/fixtures/servers.ts knows these offsets.
+  // --bypass-lock: Vite refuses a second preview server of the same project, and these are three. Vite's
+  // own script, not npx, which took 2 s longer to start on this machine (4.3 s against 2.0 s, under load).
   webServer: [
     { args: '', port: PORT },
-    { args: '--prefix /courses/math101/quaternions/', port: PORT + 5 },
-    { args: '--csp', port: PORT + 6 },
+    { args: '--base /courses/math101/quaternions/', port: PORT + 5 },
+    { args: '--mode csp', port: PORT + 6 },
   ].map(({ args, port }) => ({
-    command: `node scripts/serve.mjs --dir ${DIST} --port ${port} ${args}`,
-    env: { PORT: String(port) },
-    url: `http://127.0.0.1:${port}/${args.includes('prefix') ? 'courses/math101/quaternions/' : ''}index.html`,
+    command: `node node_modules/vite/bin/vite.js preview --port ${port} --strictPort --bypass-lock ${args}`,
+    env: { QE_OUT_DIR: DIST },
+    url: `http://127.0.0.1:${port}/${args.includes('base') ? 'courses/math101/quaternions/' : ''}index.html`,
     reuseExistingServer: false,
     timeout: 30_000,
   })),

@@ -1,8 +1,10 @@
 // Vite: the site (index.html, embed.html, instructors.html from src/) built to dist/ with relative
 // addresses (base './'), so it works from any sub-folder. `--mode single` builds the one-file
-// version instead (scripts/build-single.mjs inlines it into one HTML file).
+// version instead (dist-single/quaternions.html). `vite preview` serves a build; `--mode csp` adds
+// the Content-Security-Policy header.
 import { resolve } from 'node:path';
-import { defineConfig, type Plugin } from 'vite';
+import { defineConfig, type Plugin, type PluginOption } from 'vite';
+import { viteSingleFile } from 'vite-plugin-singlefile';
 import { prerender } from './scripts/prerender.ts';
 
 const src = resolve(import.meta.dirname, 'src');
@@ -17,6 +19,56 @@ function singleEntry(): Plugin {
     transformIndexHtml: {
       order: 'pre',
       handler: (html) => html.replace('./pages/article.ts', './pages/single.ts').replace(/\s*<link rel="preload"[^>]*as="font"[^>]*>/, ''),
+    },
+  };
+}
+
+const SINGLE_FILE = 'quaternions.html';
+
+/**
+ * The one-file version: vite-plugin-singlefile inlines the script and the stylesheet (the math font is
+ * inside it as a data URL) into quaternions.html. The build settings stay the ones below, with their
+ * reasons (`useRecommendedBuildConfig: false`), and the build fails if a file would still have to sit
+ * beside the single file, which could not then be opened from disk alone.
+ */
+function singleFile(): PluginOption[] {
+  return [
+    singleEntry(),
+    viteSingleFile({ useRecommendedBuildConfig: false, outputFileName: SINGLE_FILE }),
+    {
+      name: 'quaternion-explainer:single-file-only',
+      writeBundle(_options, bundle) {
+        const beside = Object.keys(bundle).filter((name) => name !== SINGLE_FILE);
+        if (beside.length) this.error(`the single file still needs ${beside.join(', ')} beside it`);
+      },
+    },
+  ];
+}
+
+/**
+ * The policy the README and the instructors' page document: no inline script or style at all;
+ * img-src data:/blob: for the favicon stub and a picture the reader opens in the colour demo.
+ */
+const CSP =
+  "default-src 'self'; script-src 'self'; object-src 'none'; base-uri 'none'; " +
+  "style-src 'self'; img-src 'self' data: blob:";
+
+/**
+ * `vite preview` serves the built site as a static host would: it compresses text and takes `--base`
+ * for a course site's sub-folder. This adds the headers it lacks, to every response, 404s included:
+ * nosniff, Vary (a cache must not hand gzip to a client that did not ask for it), and with
+ * `--mode csp` the Content-Security-Policy that a test counts violations of.
+ */
+function previewHeaders(csp: boolean): Plugin {
+  return {
+    name: 'quaternion-explainer:preview-headers',
+    configurePreviewServer(server) {
+      server.middlewares.use((_req, res, next) => {
+        res.setHeader('X-Content-Type-Options', 'nosniff');
+        res.setHeader('Vary', 'Accept-Encoding');
+        if (csp) res.setHeader('Content-Security-Policy', CSP);
+        next();
+      });
     },
   };
 }
@@ -54,7 +106,9 @@ export default defineConfig(({ mode }) => {
     root: src,
     base: './',
     publicDir: single ? false : resolve(import.meta.dirname, 'public'),
-    plugins: [prerender(src), ...(single ? [singleEntry()] : [])],
+    // A multi-page site: a missing file is a 404, never index.html (the single-page fallback).
+    appType: 'mpa',
+    plugins: [prerender(src), previewHeaders(mode === 'csp'), ...(single ? singleFile() : [])],
     build: {
       outDir,
       emptyOutDir: true,
@@ -70,6 +124,7 @@ export default defineConfig(({ mode }) => {
       },
     },
     server: { host: '127.0.0.1' },
-    preview: { host: '127.0.0.1' },
+    // No CORS headers, as a plain static host sends none (preview's default allows localhost pages).
+    preview: { host: '127.0.0.1', cors: false },
   };
 });

@@ -1,17 +1,19 @@
 #!/usr/bin/env node
 // npm run audit — Lighthouse (12.2.3, which runs on Node 20) on the built article, mobile settings,
 // with the system Chromium; prints the four scores. A benchmark: it prints, it does not fail a build.
-// Run `npm run build` first. Usage: node scripts/audit.mjs [page=index.html] [--desktop]
-import { spawn } from 'node:child_process';
+// Run `npm run build` first (or set QE_OUT_DIR to the build's folder).
+// Usage: node scripts/audit.mjs [page=index.html] [--desktop]
 import * as chromeLauncher from 'chrome-launcher';
 import lighthouse from 'lighthouse';
+import { preview } from 'vite';
 import { CHROMIUM_FLAGS, findChromium } from './browser.mjs';
 
 const pagePath = process.argv.slice(2).find((a) => !a.startsWith('--')) ?? 'index.html';
 const desktop = process.argv.includes('--desktop');
 const port = 4390;
-const server = spawn('node', ['scripts/serve.mjs', '--dir', 'dist', '--port', String(port)], { env: { ...process.env, PORT: String(port) }, stdio: 'ignore' });
-await new Promise((r) => setTimeout(r, 800));
+// Served as `npm start` serves it (vite.config.ts), text gzip-compressed: Lighthouse simulates a slow
+// link, over which the site sent uncompressed scored 29–36 (docs/performance.md). Resolves once it listens.
+const server = await preview({ preview: { port, strictPort: true }, logLevel: 'warn' });
 
 const chromium = findChromium({ full: true });
 if (!chromium) {
@@ -45,5 +47,5 @@ try {
   }
 } finally {
   await chrome.kill();
-  server.kill();
+  await server.close();
 }

@@ -1,6 +1,7 @@
 #!/usr/bin/env node
 // Screenshots a page of the built site, as a reader would see it, for looking at changes by eye.
 // Usage: node scripts/screenshot.mjs <url> <out.png> [width=1280] [height=900] [--full] [--dark] [--wait=ms]
+// Serve the build first: `npm run preview` (dist/), or `QE_OUT_DIR=<folder> npx vite preview --port <p>`.
 import { chromium } from '@playwright/test';
 import { CHROMIUM_FLAGS, findChromium } from './browser.mjs';
 
