@@ -61,4 +61,24 @@ export default tseslint.config(
     files: ['src/demos/*/*.ts'],
     rules: { 'no-restricted-imports': ['error', { patterns: [NO_HOST, NO_OTHER_DEMO] }] },
   },
+  // A demo's model (index.ts) is data and computation, so that Node imports the registry as it is: its
+  // panel, its view and its styles load lazily (loadPanel, loadView, loadStyles), never statically.
+  {
+    files: ['src/demos/*/index.ts'],
+    rules: {
+      'no-restricted-imports': [
+        'error',
+        {
+          patterns: [
+            NO_HOST,
+            NO_OTHER_DEMO,
+            { regex: '\\.css$', message: "A demo's model imports no styles: its panel module does (or loadStyles, for a demo without a panel)." },
+            { regex: '^\\./(panel|steps|view|styles)\\.ts$', message: "A demo's model loads its panel, view and styles lazily (loadPanel, loadView, loadStyles)." },
+            { regex: '^(\\.\\./)+(dom|tex)/', message: "A demo's model has no DOM code: DOM helpers and the typesetter belong to its panel." },
+            { group: ['three', 'three/*'], message: "A demo's model computes with src/math; three.js belongs to its view." },
+          ],
+        },
+      ],
+    },
+  },
 );

@@ -1,5 +1,6 @@
 // The demo contract. A demo is data (its params), a pure compute() over src/math, words for the
-// readouts and the live region, and a view loaded only when it is needed. The host (src/ui/host.ts)
+// readouts and the live region, and a view and a panel loaded only when they are needed (so a model
+// imports no DOM code, no styles and no three.js, and runs in Node as it is). The host (src/ui/host.ts)
 // does everything else: controls, URL state, validation, readouts, embedding.
 import type { ParamValue, ParamsOf, Schema } from '../params/schema.ts';
 import type { DemoView } from '../stage/view.ts';
@@ -41,10 +42,17 @@ export interface DemoDefinition<S extends Schema = Schema, O extends Outputs = O
   /** Loads the 3D view (three.js and the scene), or undefined for a demo without one. */
   loadView?: () => Promise<(tools: ViewTools) => DemoView<ParamsOf<S>, O>>;
   /**
-   * Optional DOM of the demo's own, beyond the generated controls and readouts: a clickable table,
-   * a step-by-step derivation, a file picker. It writes through tools.set (never around the store).
+   * Loads the demo's own DOM, beyond the generated controls and readouts: a clickable table, a
+   * step-by-step derivation, a file picker. Its module brings the demo's styles. The panel writes
+   * through tools.set (never around the store). The host waits for it before the demo's first
+   * paint, so the demo appears whole; the model itself stays data and computation.
    */
-  panel?: (tools: PanelTools<ParamsOf<S>>) => DemoPanel<ParamsOf<S>, O>;
+  loadPanel?: () => Promise<(tools: PanelTools<ParamsOf<S>>) => DemoPanel<ParamsOf<S>, O>>;
+  /**
+   * Loads styles that shape the host's own elements (the demo's layout) for a demo with no panel to
+   * bring them. The host waits for them with the panel, before the first paint, so nothing moves.
+   */
+  loadStyles?: () => Promise<unknown>;
 }
 
 /**

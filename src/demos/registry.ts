@@ -1,5 +1,6 @@
-// Every demo by id, each loaded only when needed (a definition is small; its view, with three.js,
-// loads later still). Adding a demo: a folder src/demos/<id>/ and one line here.
+// Every demo by id, each loaded only when needed. A definition is its model alone (data and pure
+// computation), so Node loads every one as it is; the host loads its panel before the first paint
+// and its view, with three.js, later still. Adding a demo: a folder src/demos/<id>/ and one line here.
 import type { AnyDemo } from './contract.ts';
 
 type Loader = () => Promise<{ default: AnyDemo }>;

@@ -9,7 +9,7 @@
 // other origin are ignored and every message goes only to that origin; without it, replies go to
 // the sender's origin only, and unsolicited ones (ready, state) to the last host that wrote, or to
 // any parent before one has (they say only what the reader can see). Malformed messages are ignored.
-import type { MountedDemo } from '../ui/host.ts';
+import type { MountedDemo } from '../ui/demo-api.ts';
 
 export const PROTOCOL = 'quaternion-explainer';
 export const PROTOCOL_VERSION = 1;

@@ -1,10 +1,11 @@
-// Mounting demos by id: loads the definition (and, through the host, its view) and mounts it.
+// Mounting demos by id: loads the definition (and, through the host, its panel and view) and mounts it.
 // Shared by the article, which mounts each demo as it nears the viewport, and the embed page.
 // Keeps the page's mounted demos, and offers the leak test a way to unmount and remount one in
 // place (window.__quaternionExplainerDemos, documented in the README with the test hook).
 import type { AnyParams } from '../demos/contract.ts';
 import { loadDemo } from '../demos/registry.ts';
-import { mountDemo, type MountedDemo, type MountOptions } from '../ui/host.ts';
+import type { MountedDemo } from '../ui/demo-api.ts';
+import { mountDemo, type MountOptions } from '../ui/host.ts';
 import type { Schema } from '../params/schema.ts';
 import { writeUrlParams } from '../params/url.ts';
 import { urlPrefix } from '../ui/links.ts';
@@ -13,7 +14,7 @@ const mounted = new Map<string, { demo: MountedDemo; container: HTMLElement; opt
 
 export async function mountById(container: HTMLElement, id: string, options: MountOptions): Promise<MountedDemo> {
   const definition = await loadDemo(id);
-  const demo = mountDemo(container, definition, options);
+  const demo = await mountDemo(container, definition, options);
   mounted.set(id, { demo, container, options, schema: definition.params });
   return demo;
 }
@@ -26,7 +27,7 @@ async function remount(id: string): Promise<void> {
   const params: Readonly<AnyParams> = entry.demo.params();
   entry.demo.unmount();
   const search = writeUrlParams(definition.params, params, new URLSearchParams(), urlPrefix(id, entry.options.mode));
-  const demo = mountDemo(entry.container, definition, { ...entry.options, search });
+  const demo = await mountDemo(entry.container, definition, { ...entry.options, search });
   mounted.set(id, { ...entry, demo });
 }
 

@@ -1,27 +1,70 @@
 // Puts a demo's 3D view on the page's stage: one element per pane, a reset-view button, the
 // "turn with touch" switch, the notices for no WebGL and for a lost context, and a rebuild when
 // the colour scheme changes. Loads three.js (with the stage) only when a demo needs it.
-import type { AnyDemo, AnyParams, LocalState, Outputs } from '../demos/contract.ts';
+import type { AnyDemo, AnyParams, LocalState, Outputs, ViewTools } from '../demos/contract.ts';
 import type { DemoView } from '../stage/view.ts';
 import { h, prefersReducedMotion } from '../dom/dom.ts';
+import type { Notify } from './notices.ts';
 
 export interface MountedView {
   update(params: Readonly<AnyParams>, outputs: Readonly<Outputs>, words: string): void;
   unmount(): void;
 }
 
-type Notify = (text: string, kind: 'info' | 'warn', key?: string) => HTMLElement;
-
 export const NO_WEBGL_TEXT =
   'The 3D view needs WebGL, which this browser did not provide. Everything else in this demo works: the controls, the numbers and the sentence below follow each other as usual.';
 
-export async function mountView(box: HTMLElement, demo: AnyDemo, local: LocalState, notify: Notify): Promise<MountedView | null> {
-  const [{ getStage }, { ResourceTracker }, { currentScheme }, factory] = await Promise.all([
-    import('../stage/stage.ts'),
-    import('../stage/tracker.ts'),
-    import('../stage/palette.ts'),
-    demo.loadView!(),
-  ]);
+/** The code a view needs: the stage (with three.js), its tracker and palette, and the demo's scene. */
+export type ViewCode = [
+  typeof import('../stage/stage.ts'),
+  typeof import('../stage/tracker.ts'),
+  typeof import('../stage/palette.ts'),
+  (tools: ViewTools) => DemoView<AnyParams, Outputs>,
+];
+
+/** Starts loading a demo's view code, or gives null for a demo without a view. */
+export function loadViewCode(demo: AnyDemo): Promise<ViewCode> | null {
+  if (!demo.loadView) return null;
+  return Promise.all([import('../stage/stage.ts'), import('../stage/tracker.ts'), import('../stage/palette.ts'), demo.loadView()]);
+}
+
+/**
+ * The view of a mounted demo, in `box`, from its code as it arrives (or the box hidden, without a
+ * view). Until then it keeps the latest update to show first; a failure to load is a notice; after
+ * unmount, code that arrives late mounts nothing.
+ */
+export function startView(box: HTMLElement, demo: AnyDemo, local: LocalState, notify: Notify, code: Promise<ViewCode> | null): MountedView {
+  let view: MountedView | null = null;
+  let latest: Parameters<MountedView['update']> | null = null;
+  let unmounted = false;
+  if (code) {
+    code
+      .then((loaded) => {
+        if (unmounted) return;
+        view = mountView(box, demo, local, notify, loaded);
+        if (latest) view?.update(...latest);
+      })
+      .catch((err: unknown) => {
+        notify(`The 3D view could not be loaded (${err instanceof Error ? err.message : String(err)}).`, 'warn');
+      });
+  } else {
+    box.hidden = true;
+  }
+  return {
+    update(...args) {
+      latest = args;
+      view?.update(...args);
+    },
+    unmount() {
+      unmounted = true;
+      view?.unmount();
+      view = null;
+    },
+  };
+}
+
+function mountView(box: HTMLElement, demo: AnyDemo, local: LocalState, notify: Notify, code: ViewCode): MountedView | null {
+  const [{ getStage }, { ResourceTracker }, { currentScheme }, factory] = code;
   const stage = getStage();
   if (!stage) {
     box.classList.add('demo-view--fallback');

@@ -2,13 +2,11 @@
 // matrix, with c = cos β and s = sin β put into every entry, turning an asymmetric letter F about
 // the axis û through the origin. The printed eq. 1 has two wrong entries in its third row (ERRATA 1);
 // the toggle draws what that matrix would do.
-import './style.css';
 import { angle3, axisAngleMatrix4, degToRad, determinant3, length3, maxAbsDiff, normalize3, radToDeg } from '../../math/index.ts';
 import type { Mat3, Mat4, Vec3 } from '../../math/index.ts';
 import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo, type Readout } from '../contract.ts';
 import { deg, degKeep, num, texNum, texVec, vecWords } from '../common/format.ts';
-import { createPanel } from './panel.ts';
 import { SHOWN_TOLERANCE, notRotationWhy, printedMatrix4, type MisprintVerdict } from '../common/eq1.ts';
 
 const params = [
@@ -180,7 +178,7 @@ export default defineDemo({
   describe(p, o) {
     return `glRotated(${num(p.angle, 1)}, ${o.unitAxis.map((x) => num(x)).join(', ')}) puts c = ${num(o.c)} and s = ${num(o.s)} into eq. 1 and turns the F ${degKeep(p.angle)} about ${vecWords(o.unitAxis)}: i goes to ${vecWords(o.imageI)}, j to ${vecWords(o.imageJ)}, k to ${vecWords(o.imageK)}.`;
   },
-  panel: createPanel,
+  loadPanel: () => import('./panel.ts').then((m) => m.createPanel),
   loadView: () => import('./view.ts').then((m) => m.createView),
 });
 

@@ -18,6 +18,7 @@ import {
   type EntryRule,
   type MisprintedEntry,
 } from '../common/eq1.ts';
+import './style.css';
 
 export const CELL_KEY = 'cell';
 const UNITS = ['i', 'j', 'k'] as const;

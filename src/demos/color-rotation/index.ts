@@ -3,7 +3,6 @@
 // fragment shader with the quaternion's 3×3 matrix as a uniform) and, for the numbers here, on the
 // CPU with rotateVectors. The channel order (RGB, or OpenCV's BGR) and the direction (Q v Q* or the
 // transposed matrix) explain why the paper's code needed its "clockwise" matrix (ERRATA 9).
-import './style.css';
 import { multiplyMat3, normalize3, type Mat3, type Vec3 } from '../../math/index.ts';
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
@@ -19,7 +18,6 @@ import {
   type ChannelOrder,
   type Direction,
 } from './images.ts';
-import { createPanel } from './panel.ts';
 
 const params = [
   param.axis({
@@ -278,5 +276,5 @@ export default defineDemo({
     return `${IMAGE_WORDS[p.image]}, turned ${how}: red becomes ${colourWords(o.redTo)}, green becomes ${colourWords(o.greenTo)}, blue becomes ${colourWords(o.blueTo)}${share}.`;
   },
   loadView: () => import('./view.ts').then((m) => m.createView),
-  panel: (tools) => createPanel(tools),
+  loadPanel: () => import('./panel.ts').then((m) => m.createPanel),
 });

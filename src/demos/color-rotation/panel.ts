@@ -4,6 +4,7 @@ import { h, uid } from '../../dom/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import type { RgbaImage } from './images.ts';
 import type { ColorRotationOutputs, ColorRotationParams } from './index.ts';
+import './style.css';
 
 /** The LocalState key of the picked image. */
 export const FILE_KEY = 'color-rotation.file';

@@ -22,23 +22,15 @@ import {
   type Quat,
   type Vec3,
 } from '../../math/index.ts';
-import { param, type ParamsOf } from '../../params/schema.ts';
+import { BASIS_AXIS_PRESETS, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
 import { deg, num, texQuat, texVec, vecWords } from '../common/format.ts';
 import { log10Big, numSci, overCommonScale, sciFromLog10 } from '../common/numbers.ts';
-import { createPanel } from './panel.ts';
-
-const axisPresets = [
-  { label: 'i (x)', value: [1, 0, 0] as const },
-  { label: 'j (y)', value: [0, 1, 0] as const },
-  { label: 'k (z)', value: [0, 0, 1] as const },
-  { label: '(1, 1, 1)', value: [1, 1, 1] as const },
-];
 
 const params = [
-  param.axis({ name: 'axisP', label: 'Axis of P', default: [0, 0, 1], presets: axisPresets, help: 'P turns about this axis.' }),
+  param.axis({ name: 'axisP', label: 'Axis of P', default: [0, 0, 1], presets: BASIS_AXIS_PRESETS, help: 'P turns about this axis.' }),
   param.angle({ name: 'angleP', label: 'Angle of P', default: 90, min: -360, max: 360, step: 1, help: 'The angle of P.' }),
-  param.axis({ name: 'axisQ', label: 'Axis of Q', default: [1, 0, 0], presets: axisPresets, help: 'Q turns about this axis.' }),
+  param.axis({ name: 'axisQ', label: 'Axis of Q', default: [1, 0, 0], presets: BASIS_AXIS_PRESETS, help: 'Q turns about this axis.' }),
   param.angle({ name: 'angleQ', label: 'Angle of Q', default: 90, min: -360, max: 360, step: 1, help: 'The angle of Q.' }),
   param.choice({
     name: 'frame',
@@ -287,6 +279,6 @@ export default defineDemo({
     const stage = p.progress < 2 ? ` (acting out, turn ${o.step} of 2, ${num(p.progress, 2)})` : '';
     return `Turning ${how}, PQ is ${o.leftFirst} first, then ${o.leftSecond}; QP is ${o.rightFirst} first, then ${o.rightSecond}: ${result}${stage}.`;
   },
-  panel: createPanel,
+  loadPanel: () => import('./panel.ts').then((m) => m.createPanel),
   loadView: () => import('./view.ts').then((m) => m.createView),
 });

@@ -35,8 +35,6 @@ import { defineDemo } from '../contract.ts';
 import { num, texNum, texVec, vecWords } from '../common/format.ts';
 import { printedMatrix4 } from '../common/eq1.ts';
 import { paperFormMatrix } from '../common/paper-matrix.ts';
-import { createErrataPanel } from './panel.ts';
-import './style.css';
 
 import { EXAMPLE_AXIS, EXAMPLE_TURN_DEG, EXAMPLE_V, LIVE_ITEMS, PAPER_Z1, PAPER_Z2 } from './data.ts';
 
@@ -77,7 +75,7 @@ const params = [
   param.vector({
     name: 'z1',
     label: 'Triplet z₁ = a + b i + c j',
-    default: [1, 2, 6],
+    default: PAPER_Z1,
     min: -20,
     max: 20,
     step: 1,
@@ -87,7 +85,7 @@ const params = [
   param.vector({
     name: 'z2',
     label: 'Triplet z₂ = a + b i + c j',
-    default: [-4, 3, 7],
+    default: PAPER_Z2,
     min: -20,
     max: 20,
     step: 1,
@@ -384,7 +382,7 @@ export default defineDemo({
   presets: [
     { label: 'A tilted axis: every printed formula fails', params: { axis: [1, 2, 3], angle: 60, v: [1, 0.5, 1] } },
     { label: 'Axis i: eq. 1 agrees by luck', params: { axis: [1, 0, 0], angle: 60, v: [1, 0.5, 1], show: 'eq1' } },
-    { label: "Table 1's triplets", params: { show: 'table1', z1: [1, 2, 6], z2: [-4, 3, 7], ij: '1' } },
+    { label: "Table 1's triplets", params: { show: 'table1', z1: PAPER_Z1, z2: PAPER_Z2, ij: '1' } },
     { label: 'β = 90°: Q·Q is pure', params: { show: 'closure', angle: 90 } },
   ],
   compute,
@@ -405,5 +403,5 @@ export default defineDemo({
   describe(p, o) {
     return `With u = ${vecWords(o.unitAxis)}, β = ${num(p.angle)}° and v = ${vecWords(p.v)}, ${countWords(o, 'these')}; in Table 1, |z₁|²|z₂|² = ${num(o.tableLhs)} and |z₁z₂|² = ${num(o.tableRhs)}.`;
   },
-  panel: createErrataPanel,
+  loadPanel: () => import('./panel.ts').then((m) => m.createErrataPanel),
 });

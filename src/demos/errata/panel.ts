@@ -11,6 +11,7 @@ import { texSlot, type TexSlot } from '../common/panel-kit.ts';
 import { PRINTED_SUM, PRINTED_TWENTY_SQUARED, type ItemId } from './data.ts';
 import type { ErrataOutputs, ErrataParams } from './index.ts';
 import { closureVerdict, exampleVerdict, matrixVerdict, term3Verdict, tripleVerdict, type MatrixItemId } from './words.ts';
+import './style.css';
 
 /** A row-major 3×3 matrix of TeX entries, the masked ones boxed. */
 function texGrid(entries: readonly string[], mask: readonly number[]): string {

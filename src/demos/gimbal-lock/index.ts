@@ -11,7 +11,6 @@ import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
 import { degKeep, numKeep, texNum, texQuat, vecWords } from '../common/format.ts';
 import { lockState, quatOf, ringAxes } from './angles.ts';
-import { createPanel } from './panel.ts';
 
 export {
   angleChange,
@@ -164,6 +163,6 @@ export default defineDemo({
   describe(p, o) {
     return `Yaw ${degKeep(p.yaw)}, pitch ${degKeep(p.pitch)}, roll ${degKeep(p.roll)} in order ${p.order}: the nose points along ${dirWords(o.nose)}; ${lockWords(o)}.`;
   },
-  panel: createPanel,
+  loadPanel: () => import('./panel.ts').then((m) => m.createPanel),
   loadView: () => import('./view.ts').then((m) => m.createView),
 });

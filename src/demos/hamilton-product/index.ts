@@ -1,13 +1,11 @@
 // Demo hamilton-product (paper §2.1, eq. 5–6): two quaternions P and Q; PQ and QP side by side, each
 // split into its scalar part p0q0 − p⃗·q⃗ and its vector part p0q⃗ + q0p⃗ + p⃗×q⃗. The two differ only in
 // the cross product, so PQ − QP = 2 p⃗×q⃗: the product is not commutative.
-import './style.css';
 import { dot3, length3, multiply, scale3, sub, vectorPart, type Vec3 } from '../../math/index.ts';
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
 import { quatWords, texNum, texQuat, texVec, vecWords } from '../common/format.ts';
 import { log10Big, numSci, overCommonScale, sciFromLog10, toNumber } from '../common/numbers.ts';
-import { createPanel } from './panel.ts';
 
 const params = [
   param.quaternion({ name: 'p', label: 'P = p₀ + p₁i + p₂j + p₃k', componentLabels: ['p₀', 'p₁', 'p₂', 'p₃'], default: [1, 2, -1, 0], min: -3, max: 3, step: 0.1, help: 'The left factor.' }),
@@ -104,6 +102,6 @@ export default defineDemo({
     const diff = o.commute ? 'they are equal, because p⃗ × q⃗ = 0' : `PQ − QP = 2 p⃗×q⃗ = ${o.twoCrossWords}`;
     return `PQ = ${quatWords(o.pq)} and QP = ${quatWords(o.qp)} for P = ${quatWords(p.p)}, Q = ${quatWords(p.q)}: ${diff}.`;
   },
-  panel: createPanel,
+  loadPanel: () => import('./panel.ts').then((m) => m.createPanel),
   loadView: () => import('./view.ts').then((m) => m.createView),
 });

@@ -7,6 +7,7 @@ import { num, texNum, texQuat, texVec } from '../common/format.ts';
 import { h, keyboardScrollable } from '../../dom/dom.ts';
 import { renderTex } from '../../tex/index.ts';
 import type { HamiltonProductOutputs, HamiltonProductParams } from './index.ts';
+import './style.css';
 
 const UNITS = ['', 'i', 'j', 'k'];
 const BASIS: readonly Quat[] = [

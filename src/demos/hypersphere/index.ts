@@ -9,7 +9,6 @@ import { degToRad, fromAxisAngle, length3, negate, normalize3, type Quat, type V
 import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
 import { deg, degKeep, numKeep, texNum, texQuat, texVec, vecWords } from '../common/format.ts';
-import './style.css';
 
 const params = [
   basisAxis({ default: [0.3, -0.6, 1], help: 'The axis of the rotation; q lies on the great circle through 1 and û.', label: 'Axis û' }),
@@ -124,4 +123,5 @@ export default defineDemo({
     return `${at}, q = ${q} projects at ${vecWords(o.image, 3)}, ${numKeep(o.distance!, 3)} from the centre.`;
   },
   loadView: () => import('./view.ts').then((m) => m.createView),
+  loadStyles: () => import('./styles.ts'),
 });

@@ -1,11 +1,9 @@
 // Demo ijk-table (paper §2.1, eq. 4): the multiplication table of 1, i, j, k. Every cell can be
 // chosen; the product is drawn on the i, j, k axes as the right-hand rule (curl the fingers from the
 // left factor to the right one, the thumb gives the product), with the cycle i → j → k → i.
-import './style.css';
 import { multiply, type Quat, type Vec3 } from '../../math/index.ts';
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo, type Readout } from '../contract.ts';
-import { createPanel } from './panel.ts';
 
 export const UNITS = ['1', 'i', 'j', 'k'] as const;
 export type Unit = (typeof UNITS)[number];
@@ -131,6 +129,6 @@ export default defineDemo({
     const order = o.commute ? `, the same as ${productName(b, a)}` : `, while ${productName(b, a)} = ${o.reversed}`;
     return `${p.row} times ${p.col}: ${productName(a, b)} = ${o.product}${order}.`;
   },
-  panel: createPanel,
+  loadPanel: () => import('./panel.ts').then((m) => m.createPanel),
   loadView: () => import('./view.ts').then((m) => m.createView),
 });

@@ -3,6 +3,7 @@
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import { h } from '../../dom/dom.ts';
 import { UNITS, unitProduct, unitText, type IjkTableOutputs, type IjkTableParams, type Unit } from './index.ts';
+import './style.css';
 
 const SVG = 'http://www.w3.org/2000/svg';
 

@@ -24,7 +24,6 @@ import {
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
 import { deg, num, numKeep, texNum, texQuat, vecWords } from '../common/format.ts';
-import { createPanel } from './panel.ts';
 
 export const METHODS = ['euler', 'nlerp', 'slerp'] as const;
 export type Method = (typeof METHODS)[number];
@@ -266,6 +265,6 @@ export default defineDemo({
       `slerp turns at a steady ${deg(o.speedNowSlerp)} per unit of t, nlerp at ${deg(o.speedNowNlerp)} and Euler angles at ${deg(o.speedNowEuler)} now.${way}`
     );
   },
-  panel: createPanel,
+  loadPanel: () => import('./panel.ts').then((m) => m.createPanel),
   loadView: () => import('./view.ts').then((m) => m.createView),
 });

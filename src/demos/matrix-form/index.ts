@@ -24,7 +24,6 @@ import {
 import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
 import { degKeep, texNum, texQuat, texVec, vecWords } from '../common/format.ts';
-import { createMatrixPanel } from './panel.ts';
 import { paperFormMatrix } from '../common/paper-matrix.ts';
 
 const params = [
@@ -135,5 +134,5 @@ export default defineDemo({
     return `The transposed matrix (Q* v Q) turns ${vecWords(p.v)} by ${degKeep(-p.angle)} about ${vecWords(o.unitAxis)}${seen} ${end}; it equals the glRotated matrix of eq. 1 for the opposite angle, ${degKeep(-p.angle)}.`;
   },
   loadView: () => import('./view.ts').then((m) => m.createView),
-  panel: createMatrixPanel,
+  loadPanel: () => import('./panel.ts').then((m) => m.createMatrixPanel),
 });

@@ -7,7 +7,6 @@ import { conjugate, degToRad, dot3, fromAxisAngle, length3, multiply, normalize3
 import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
 import { deg, texNum, texQuat, texVec, vecWords } from '../common/format.ts';
-import { createStepsPanel } from './steps.ts';
 
 const params = [
   basisAxis({ default: [1, 0, 0], help: 'The axis of rotation; any non-zero vector, normalised before use.' }),
@@ -118,6 +117,6 @@ export default defineDemo({
     return `${vecWords(p.v)} rotated ${deg(o.turn)}${sense} about ${vecWords(o.unitAxis)} gives ${vecWords(o.w)}.`;
   },
   loadView: () => import('./view.ts').then((m) => m.createView),
-  panel: createStepsPanel,
+  loadPanel: () => import('./steps.ts').then((m) => m.createStepsPanel),
 });
 

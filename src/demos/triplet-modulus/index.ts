@@ -2,19 +2,21 @@
 // with i² = j² = −1 and ij = ji = ±1, and the modulus law |z₁z₂|² = |z₁|²|z₂|² can fail (the squared
 // lengths are 3034 against 714 for the paper's example). Add a fourth unit k with ij = −ji = k and
 // the law holds for every input: it is Euler's four-square identity.
-import './style.css';
 import { multiply, normSquared, tripletModulus, tripletMultiply, type Quat, type Triplet } from '../../math/index.ts';
 import { param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo, type Readout } from '../contract.ts';
 import { quatWords, texNum } from '../common/format.ts';
 import { log10Big, numSci, overCommonScale, sciFromLog10, texNumSci, texSciFromLog10, toNumber, twoNums } from '../common/numbers.ts';
-import { createPanel } from './panel.ts';
+
+/** Table 1's triplets, z₁ = 1 + 2i + 6j and z₂ = −4 + 3i + 7j: the defaults, and the presets that start from them. */
+const PAPER_Z1: Triplet = [1, 2, 6];
+const PAPER_Z2: Triplet = [-4, 3, 7];
 
 const params = [
   param.vector({
     name: 'z1',
     label: 'z₁ = a₁ + b₁i + c₁j',
-    default: [1, 2, 6],
+    default: PAPER_Z1,
     min: -10,
     max: 10,
     step: 0.5,
@@ -24,7 +26,7 @@ const params = [
   param.vector({
     name: 'z2',
     label: 'z₂ = a₂ + b₂i + c₂j',
-    default: [-4, 3, 7],
+    default: PAPER_Z2,
     min: -10,
     max: 10,
     step: 0.5,
@@ -192,12 +194,12 @@ export default defineDemo({
   paperRef: '§2, Table 1',
   params,
   presets: [
-    { label: 'Table 1', params: { z1: [1, 2, 6], z2: [-4, 3, 7], ij: '1', fourth: false } },
-    { label: 'Table 1 with ij = −1', params: { z1: [1, 2, 6], z2: [-4, 3, 7], ij: '-1', fourth: false } },
+    { label: 'Table 1', params: { z1: PAPER_Z1, z2: PAPER_Z2, ij: '1', fourth: false } },
+    { label: 'Table 1 with ij = −1', params: { z1: PAPER_Z1, z2: PAPER_Z2, ij: '-1', fourth: false } },
     { label: 'Complex numbers (no j)', params: { z1: [1, 2, 0], z2: [3, 4, 0], ij: '1', fourth: false } },
     { label: '3 × 21 = 63', params: { z1: [1, 1, 1], z2: [4, 2, 1], ij: '1', fourth: false } },
     { label: '(i − j)(i + j) = 0', params: { z1: [0, 1, -1], z2: [0, 1, 1], ij: '1', fourth: false } },
-    { label: 'Table 1 with k', params: { z1: [1, 2, 6], z2: [-4, 3, 7], fourth: true } },
+    { label: 'Table 1 with k', params: { z1: PAPER_Z1, z2: PAPER_Z2, fourth: true } },
   ],
   compute,
   readouts(p, o) {
@@ -244,6 +246,6 @@ export default defineDemo({
         : `|z₁|²|z₂|² and |z₁z₂|² both round to ${t.lhs} but differ by ${t.gap}: the modulus law fails`;
     return `${rule}, (${polyWords(a)})(${polyWords(b)}) = ${polyWords(o.product)}, and ${law}.`;
   },
-  panel: createPanel,
+  loadPanel: () => import('./panel.ts').then((m) => m.createPanel),
   loadView: () => import('./view.ts').then((m) => m.createView),
 });

@@ -7,6 +7,7 @@ import { numSci } from '../common/numbers.ts';
 import { h, keyboardScrollable } from '../../dom/dom.ts';
 import { factors, lawSides, polyWords, verdictWords, type TripletModulusOutputs, type TripletModulusParams } from './index.ts';
 import { expand, UNIT_NAMES, type Rule, type Term } from './terms.ts';
+import './style.css';
 
 /** Formula text with the units i, j, k and the letter z set in italics (as <var>). */
 function formula(text: string): Node[] {

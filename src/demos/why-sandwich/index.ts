@@ -40,8 +40,6 @@ import {
 import { basisAxis, param, type ParamsOf } from '../../params/schema.ts';
 import { defineDemo } from '../contract.ts';
 import { deg, num, quatWords, texNum, texQuat, texVec, vecWords } from '../common/format.ts';
-import { createPanel } from './panel.ts';
-import './style.css';
 
 import { powerTex, PRODUCTS, PRODUCT_IDS, realWords, scaleWords, STRETCH_TOL, type Factor, type ProductId } from './products.ts';
 
@@ -453,5 +451,5 @@ export default defineDemo({
     return `${head}; for every v, ${name} ${effectWords(o)}.`;
   },
   loadView: () => import('./view.ts').then((m) => m.createView),
-  panel: createPanel,
+  loadPanel: () => import('./panel.ts').then((m) => m.createPanel),
 });

@@ -8,6 +8,7 @@ import { stepItem, texSlot, type StepContent } from '../common/panel-kit.ts';
 import { texExact, texQuatTerms, texTupleExact, texVecTerms } from '../common/exact.ts';
 import type { WhySandwichOutputs, WhySandwichParams } from './index.ts';
 import { powerTex, PRODUCTS, realWords, scaleWords, type ProductId } from './products.ts';
+import './style.css';
 
 const STEP_COUNT = 7;
 
