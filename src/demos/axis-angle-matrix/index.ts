@@ -31,6 +31,9 @@ const params = [
 
 export type AxisAngleMatrixParams = ParamsOf<typeof params>;
 
+/** The LocalState key of the matrix entry the reader picked (the panel sets it, the view highlights it). */
+export const CELL_KEY = 'cell';
+
 /** The upper-left 3×3 block of a row-major 4×4. */
 export function block3(m: Mat4): Mat3 {
   return [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]];

@@ -5,7 +5,7 @@ import type { DemoPanel, PanelTools } from '../contract.ts';
 import { num } from '../common/format.ts';
 import { h, keyboardScrollable } from '../../dom/dom.ts';
 import { renderTex } from '../../tex/index.ts';
-import type { AxisAngleMatrixOutputs, AxisAngleMatrixParams } from './index.ts';
+import { CELL_KEY, type AxisAngleMatrixOutputs, type AxisAngleMatrixParams } from './index.ts';
 import {
   MISPRINT,
   PRINTED_RULES,
@@ -20,7 +20,6 @@ import {
 } from '../common/eq1.ts';
 import './style.css';
 
-export const CELL_KEY = 'cell';
 const UNITS = ['i', 'j', 'k'] as const;
 
 function words(rule: EntryRule): string {

@@ -21,8 +21,7 @@ import { AngleArc, Arrow, marker, RotationAxis, textLabel, type Track } from '..
 import { standardScene } from '../../stage/scene.ts';
 import type { DemoView } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
-import { block3, type AxisAngleMatrixOutputs, type AxisAngleMatrixParams } from './index.ts';
-import { CELL_KEY } from './panel.ts';
+import { CELL_KEY, block3, type AxisAngleMatrixOutputs, type AxisAngleMatrixParams } from './index.ts';
 
 /** The F, in the j–k plane: a stem up k and two bars along j (centre and size of each box). */
 const F_BOXES: readonly { centre: Vec3; size: Vec3 }[] = [

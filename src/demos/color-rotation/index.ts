@@ -85,6 +85,9 @@ const params = [
 
 export type ColorRotationParams = ParamsOf<typeof params>;
 
+/** The LocalState key of the picture the reader picked (the panel sets it, the view reads it). */
+export const FILE_KEY = 'color-rotation.file';
+
 const NAMED: [Vec3, string][] = [
   [[0, 0, 0], 'black'],
   [[1, 1, 1], 'white'],

@@ -3,11 +3,9 @@
 import { h, uid } from '../../dom/dom.ts';
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import type { RgbaImage } from './images.ts';
-import type { ColorRotationOutputs, ColorRotationParams } from './index.ts';
+import { FILE_KEY, type ColorRotationOutputs, type ColorRotationParams } from './index.ts';
 import './style.css';
 
-/** The LocalState key of the picked image. */
-export const FILE_KEY = 'color-rotation.file';
 /** Larger pictures are scaled down to this many pixels on their longer side (the CPU path and the cube's samples read them). */
 export const MAX_SIDE = 480;
 

@@ -59,8 +59,8 @@ import {
   turnColours,
   type RgbaImage,
 } from './images.ts';
-import type { ColorRotationOutputs, ColorRotationParams } from './index.ts';
-import { FILE_KEY, type PickedImage } from './panel.ts';
+import { FILE_KEY, type ColorRotationOutputs, type ColorRotationParams } from './index.ts';
+import type { PickedImage } from './panel.ts';
 
 export interface QuadRect {
   left: number;
