@@ -16,6 +16,12 @@ export default tseslint.config(
   { ignores: ['dist/**', 'dist-*/**', 'node_modules/**', 'test-results/**', 'test-results-*/**', 'playwright-report/**', '.cache/**'] },
   js.configs.recommended,
   ...tseslint.configs.recommended,
+  // Type-aware: the rules that need the types (a promise left floating, a method passed unbound, a value in a
+  // template string that prints as "[object Object]", an assertion the types already make) read tsconfig.json's
+  // program through the project service. The plain scripts (.js, .mjs) are not in that program.
+  ...tseslint.configs.recommendedTypeChecked.map((config) => ({ ...config, files: ['**/*.ts'] })),
+  { files: ['**/*.ts'], languageOptions: { parserOptions: { projectService: true, tsconfigRootDir: import.meta.dirname } } },
+  { files: ['**/*.js', '**/*.mjs'], ...tseslint.configs.disableTypeChecked },
   {
     languageOptions: {
       globals: { ...globals.browser, ...globals.node },

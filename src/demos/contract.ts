@@ -82,7 +82,7 @@ export interface DemoPanel<P, O> {
 /** What the stage hands a view when it is built. */
 export interface ViewTools {
   /** Registers a three.js resource for disposal when the demo unmounts. */
-  track<T>(resource: T): T;
+  readonly track: <T>(resource: T) => T;
   /** True when the reader prefers reduced motion. */
   readonly reducedMotion: boolean;
   /** The mount's local state (see LocalState); the view is updated again whenever it changes. */

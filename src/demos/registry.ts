@@ -6,22 +6,22 @@ import type { AnyDemo } from './contract.ts';
 type Loader = () => Promise<{ default: AnyDemo }>;
 
 const LOADERS: Readonly<Record<string, Loader>> = {
-  'rotate-vector': () => import('./rotate-vector/index.ts') as Promise<{ default: AnyDemo }>,
-  'why-sandwich': () => import('./why-sandwich/index.ts') as Promise<{ default: AnyDemo }>,
-  'double-cover': () => import('./double-cover/index.ts') as Promise<{ default: AnyDemo }>,
-  'matrix-form': () => import('./matrix-form/index.ts') as Promise<{ default: AnyDemo }>,
-  errata: () => import('./errata/index.ts') as Promise<{ default: AnyDemo }>,
-  'axis-angle-matrix': () => import('./axis-angle-matrix/index.ts') as Promise<{ default: AnyDemo }>,
-  'triplet-modulus': () => import('./triplet-modulus/index.ts') as Promise<{ default: AnyDemo }>,
-  'ijk-table': () => import('./ijk-table/index.ts') as Promise<{ default: AnyDemo }>,
-  'hamilton-product': () => import('./hamilton-product/index.ts') as Promise<{ default: AnyDemo }>,
-  'conjugate-norm-inverse': () => import('./conjugate-norm-inverse/index.ts') as Promise<{ default: AnyDemo }>,
-  'gimbal-lock': () => import('./gimbal-lock/index.ts') as Promise<{ default: AnyDemo }>,
-  interpolation: () => import('./interpolation/index.ts') as Promise<{ default: AnyDemo }>,
-  composition: () => import('./composition/index.ts') as Promise<{ default: AnyDemo }>,
-  hypersphere: () => import('./hypersphere/index.ts') as Promise<{ default: AnyDemo }>,
-  'circle-simulation': () => import('./circle-simulation/index.ts') as Promise<{ default: AnyDemo }>,
-  'color-rotation': () => import('./color-rotation/index.ts') as Promise<{ default: AnyDemo }>,
+  'rotate-vector': () => import('./rotate-vector/index.ts'),
+  'why-sandwich': () => import('./why-sandwich/index.ts'),
+  'double-cover': () => import('./double-cover/index.ts'),
+  'matrix-form': () => import('./matrix-form/index.ts'),
+  errata: () => import('./errata/index.ts'),
+  'axis-angle-matrix': () => import('./axis-angle-matrix/index.ts'),
+  'triplet-modulus': () => import('./triplet-modulus/index.ts'),
+  'ijk-table': () => import('./ijk-table/index.ts'),
+  'hamilton-product': () => import('./hamilton-product/index.ts'),
+  'conjugate-norm-inverse': () => import('./conjugate-norm-inverse/index.ts'),
+  'gimbal-lock': () => import('./gimbal-lock/index.ts'),
+  interpolation: () => import('./interpolation/index.ts'),
+  composition: () => import('./composition/index.ts'),
+  hypersphere: () => import('./hypersphere/index.ts'),
+  'circle-simulation': () => import('./circle-simulation/index.ts'),
+  'color-rotation': () => import('./color-rotation/index.ts'),
 };
 
 export const DEMO_IDS: readonly string[] = Object.keys(LOADERS);

@@ -29,7 +29,7 @@ const claimed = new Set<string>();
  * A page-unique stem for a mounted demo's element ids: its own id while it is mounted once (so a
  * remount reuses the same ids and radio-group names), with a number only for a second copy.
  */
-export function claimStem(base: string): { stem: string; release(): void } {
+export function claimStem(base: string): { stem: string; release: () => void } {
   const clean = base.replace(/[^a-z0-9-]/gi, '-');
   let stem = clean;
   for (let n = 2; claimed.has(stem); n++) stem = `${clean}-${n}`;
@@ -108,7 +108,7 @@ export function keyboardScrollable<T extends HTMLElement>(el: T, label = 'Wide f
     for (const r of records) {
       let node: Node | null = r.target;
       while (node && !(node instanceof Element && scrollBoxes.has(node))) node = node.parentNode;
-      if (node) boxes.add(node as Element);
+      if (node) boxes.add(node);
     }
     for (const box of boxes) {
       overflowWatcher!.unobserve(box);

@@ -13,5 +13,5 @@ export function toQuaternion(q: Quat, out = new Quaternion()): Quaternion {
 
 /** A row-major 3×3 rotation as a three.js Matrix4 (three's set() takes rows). */
 export function toMatrix4(m: Mat3, out = new Matrix4()): Matrix4 {
-  return out.set(m[0]!, m[1]!, m[2]!, 0, m[3]!, m[4]!, m[5]!, 0, m[6]!, m[7]!, m[8]!, 0, 0, 0, 0, 1);
+  return out.set(m[0], m[1], m[2], 0, m[3], m[4], m[5], 0, m[6], m[7], m[8], 0, 0, 0, 0, 1);
 }

@@ -331,7 +331,7 @@ export function buildControls(schema: Schema, stem: string, events: ControlEvent
     sync(params) {
       for (const [name, c] of controls) {
         const v = params[name];
-        if (v !== undefined && !(last && last[name] !== undefined && sameValue(last[name]!, v))) c.sync(v);
+        if (v !== undefined && !(last && last[name] !== undefined && sameValue(last[name], v))) c.sync(v);
       }
       last = params;
     },

@@ -7,7 +7,7 @@ import type { Store } from '../params/store.ts';
 
 export interface Playback {
   /** Plays `name`, or stops it if it is the one playing. */
-  toggle(name: string): void;
+  readonly toggle: (name: string) => void;
   stop(): void;
 }
 

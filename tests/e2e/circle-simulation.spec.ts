@@ -76,7 +76,7 @@ async function setAngle(page: Page, deg: number): Promise<void> {
 }
 
 async function paneRect(page: Page): Promise<{ left: number; top: number; width: number; height: number }> {
-  return (await page.evaluate((k) => window.__quaternionExplainer!.camera(k)!.rect, KEY))!;
+  return (await page.evaluate((k) => window.__quaternionExplainer!.camera(k)!.rect, KEY));
 }
 
 test.describe('circle-simulation', () => {

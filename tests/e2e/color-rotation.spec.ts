@@ -91,7 +91,7 @@ test.describe('color-rotation', () => {
     await settle(page);
     await expect(figure.locator('.demo-summary')).toHaveText('Flat blue (0, 0, 1), turned 90° about green (RGB order, Q v Q*), becomes (1, 0, 0), red.');
     const red = await centrePixel(page, 'after');
-    expect(near(red, [255, 0, 0], 1), `after the paper's turn: ${red}`).toBe(true);
+    expect(near(red, [255, 0, 0], 1), `after the paper's turn: ${red.join(', ')}`).toBe(true);
     expect(await centrePixel(page, 'before')).toEqual([0, 0, 255]);
 
     // The paper's own code: BGR order and the transposed matrix, red again.
@@ -135,11 +135,11 @@ test.describe('color-rotation', () => {
         reds++;
         expect(near(rgbAt(s, beforeCentres[k]!.x, beforeCentres[k]!.y), texel(k), 1), `before, red texel ${k}`).toBe(true);
         const out = rgbAt(s, afterCentres[k]!.x, afterCentres[k]!.y);
-        expect(near(out, [0, 255, 0], 5), `red texel ${k} after the turn: ${out}`).toBe(true);
+        expect(near(out, [0, 255, 0], 5), `red texel ${k} after the turn: ${out.join(', ')}`).toBe(true);
       } else if (near(texel(k), [0, 255, 0], 4)) {
         greens++;
         const out = rgbAt(s, afterCentres[k]!.x, afterCentres[k]!.y);
-        expect(near(out, [0, 0, 255], 5), `green texel ${k} after the turn: ${out}`).toBe(true);
+        expect(near(out, [0, 0, 255], 5), `green texel ${k} after the turn: ${out.join(', ')}`).toBe(true);
       }
     }
     expect(reds).toBeGreaterThan(10);

@@ -33,7 +33,7 @@ test.describe('errata', () => {
       const axis = [0.2 + rnd(), -(0.2 + rnd()), 0.3 + 2 * rnd()].map((x) => Number(x.toFixed(3)));
       const angle = Math.round(20 + 100 * rnd());
       const v = [0.3 + rnd(), 0.4 + 1.2 * rnd(), -0.5 - rnd()].map((x) => Number(x.toFixed(2)));
-      await page.goto(`embed.html?demo=errata&axis=${axis}&angle=${angle}&v=${v}`);
+      await page.goto(`embed.html?demo=errata&axis=${axis.join(',')}&angle=${angle}&v=${v.join(',')}`);
       const expected = rowMajor(axis, angle);
       for (const item of ['eq1', 'final']) {
         (await values(page, item, 'correct')).forEach((x, i) => expect(x, `${item} corrected [${i}], run ${run}`).toBeCloseTo(expected[i]!, 9));

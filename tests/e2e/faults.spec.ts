@@ -92,7 +92,7 @@ test(`hostile URL values and postMessage payloads, demos ${part} of 2: no error,
       (prefix) =>
         new Promise<Record<string, unknown>>((resolve) => {
           const w = (document.getElementById('f') as HTMLIFrameElement).contentWindow!;
-          const onMessage = (e: MessageEvent): void => {
+          const onMessage = (e: MessageEvent<{ type?: string; id?: string; params: Record<string, unknown> } | null>): void => {
             if (e.data?.type === `${prefix}state` && e.data.id === 'final') {
               window.removeEventListener('message', onMessage);
               resolve(e.data.params);

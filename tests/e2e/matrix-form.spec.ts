@@ -44,7 +44,7 @@ async function expectHeadToTail(page: Page, axis: number[], deg: number, v: numb
   const starts = [new Vector3(), ends[0]!, ends[1]!];
   for (let i = 0; i < 3; i++) {
     const n = await headPixels(page, starts[i]!, ends[i]!, TERM_COLOURS.light[i]!);
-    expect(n, `head of t${i + 1} at (${ends[i]!.toArray().map((x) => x.toFixed(2))})`).toBeGreaterThanOrEqual(4);
+    expect(n, `head of t${i + 1} at (${ends[i]!.toArray().map((x) => x.toFixed(2)).join(',')})`).toBeGreaterThanOrEqual(4);
   }
   // The sum: w from the origin ends where t3 does, the turn of v by three.js.
   const q = new Quaternion().setFromAxisAngle(new Vector3(...axis).normalize(), (deg * Math.PI) / 180);

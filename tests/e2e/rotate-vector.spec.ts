@@ -47,7 +47,7 @@ test.describe('rotate-vector', () => {
       if (c.op) q.set('operator', c.op);
       await page.goto(`embed.html?${q.toString().replace(/%2C/g, ',')}`);
       await waitForPane(page, KEY);
-      await expectTipAt(page, expectedW(c.axis, c.angle, c.v, c.op === 'q*vq'), `embed via URL: axis ${c.axis} angle ${c.angle} v ${c.v}${c.op ? ' Q*vQ' : ''}`);
+      await expectTipAt(page, expectedW(c.axis, c.angle, c.v, c.op === 'q*vq'), `embed via URL: axis ${c.axis.join(',')} angle ${c.angle} v ${c.v.join(',')}${c.op ? ' Q*vQ' : ''}`);
     }
   });
 

@@ -110,7 +110,7 @@ test.describe('why-sandwich', () => {
     const q = [0.9, 0.3, -0.5, 0.7];
     const r = [0.2, 1.1, 0.4, -0.6];
     const v = [0.5, -1, 1.5];
-    await page.goto(`embed.html?demo=why-sandwich&input=components&q=${q}&r=free&rq=${r}&v=${v}&product=qvr`);
+    await page.goto(`embed.html?demo=why-sandwich&input=components&q=${q.join(',')}&r=free&rq=${r.join(',')}&v=${v.join(',')}&product=qvr`);
     await expect(page.locator('.ws-real')).toHaveClass(/ws-real--nonzero/);
     const expected = mul(mul(q, [0, ...v]), r);
     expect(Number(await texOf(page.locator('.ws-real')))).toBeCloseTo(expected[0]!, 3);

@@ -68,7 +68,7 @@ function italic(c: string): string {
   if (code >= 0x391 && code <= 0x3a9) return String.fromCodePoint(0x1d6e2 + code - 0x391);
   if (code >= 0x3b1 && code <= 0x3c9) return String.fromCodePoint(0x1d6fc + code - 0x3b1);
   const variants: Record<string, number> = { 'ϵ': 0x1d716, 'ϑ': 0x1d717, 'ϰ': 0x1d718, 'ϕ': 0x1d719, 'ϱ': 0x1d71a, 'ϖ': 0x1d71b };
-  return variants[c] !== undefined ? String.fromCodePoint(variants[c]!) : c;
+  return variants[c] !== undefined ? String.fromCodePoint(variants[c]) : c;
 }
 
 /** Every character a tree shows, the annotation (TeX source, not shown) left out. */

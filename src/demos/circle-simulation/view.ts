@@ -8,7 +8,7 @@
 // The frame is the paper's: y up on the screen, z toward the viewer of the front view.
 // The panes are fixed when the view is built, so the main pane keeps both cameras and its `camera`
 // is a getter that returns the one the `view` parameter asks for (the stage reads it every frame).
-import { CircleGeometry, Color, GridHelper, LineBasicMaterial, Mesh, MeshBasicMaterial, type Object3D, OrthographicCamera, Quaternion, Vector3 } from 'three';
+import { CircleGeometry, Color, GridHelper, Mesh, MeshBasicMaterial, type Object3D, OrthographicCamera, Quaternion, Vector3 } from 'three';
 import { rotateVectors, type Vec3 } from '../../math/index.ts';
 import { toVector3 } from '../../stage/adapter.ts';
 import { circle, marker, Polyline, RotationAxis, setLabelAnchor, textLabel, Trail } from '../../stage/primitives/index.ts';
@@ -88,8 +88,8 @@ export function createView({ track }: ViewTools): DemoView<CircleSimulationParam
   track(grid.geometry);
   track(grid.material);
   grid.position.y = FLOOR;
-  (grid.material as LineBasicMaterial).transparent = true;
-  (grid.material as LineBasicMaterial).opacity = 0.45;
+  grid.material.transparent = true;
+  grid.material.opacity = 0.45;
   const drop = new Polyline(track, palette.output, 2, { opacity: 0.6 });
   const shadow = new Mesh(
     track(new CircleGeometry(0.075, 28)),

@@ -80,7 +80,7 @@ export function dirWords(v: Vec3): string {
 }
 
 export function compute(p: GimbalLockParams) {
-  const order = p.order as EulerOrder;
+  const order = p.order;
   const q = quatOf({ yaw: p.yaw, pitch: p.pitch, roll: p.roll, order });
   const { state, closeness } = lockState(q, order);
   const locked = state === 'locked';

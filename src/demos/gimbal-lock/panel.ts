@@ -27,7 +27,7 @@ export function turnNote(before: GimbalLockParams, axis: WorldAxisName, step: nu
   const turned = `Turned ${signed(step)} about ${axis}.`;
   if (t.state !== 'locked') return `${turned} The Euler angles had to change by ${change(t.jump)}.`;
   // At the lock the new angles are one choice of many: only yaw + roll (or yaw − roll) is fixed.
-  const fixed = lockSense(before.order as EulerOrder, t.after.yaw, t.after.pitch) < 0 ? 'yaw − roll' : 'yaw + roll';
+  const fixed = lockSense(before.order, t.after.yaw, t.after.pitch) < 0 ? 'yaw − roll' : 'yaw + roll';
   return `${turned} The new orientation is at the gimbal lock, where only ${fixed} is fixed (the demo set roll to ${num(t.after.roll, 1)}°): the Euler angles changed by ${change(t.jump)}.`;
 }
 
@@ -91,7 +91,7 @@ export function createPanel(tools: PanelTools<GimbalLockParams>): DemoPanel<Gimb
   return {
     element,
     update(p, o) {
-      current = { order: p.order as EulerOrder, params: { ...p } };
+      current = { order: p.order, params: { ...p } };
       // The note about the last turn stays while the angles are the ones that turn produced.
       if (pending && !(pending.yaw === p.yaw && pending.pitch === p.pitch && pending.roll === p.roll)) {
         last.textContent = '';

@@ -2,7 +2,7 @@
 // drawn as a small diagram: with the arrows the product is +, against them −.
 import type { DemoPanel, PanelTools } from '../contract.ts';
 import { h } from '../../dom/dom.ts';
-import { UNITS, unitProduct, unitText, type IjkTableOutputs, type IjkTableParams, type Unit } from './index.ts';
+import { UNITS, unitProduct, unitText, type IjkTableOutputs, type IjkTableParams } from './index.ts';
 import './style.css';
 
 const SVG = 'http://www.w3.org/2000/svg';
@@ -81,7 +81,7 @@ export function createPanel(tools: PanelTools<IjkTableParams>): DemoPanel<IjkTab
         { type: 'button', class: `ijk-cell${sign < 0 ? ' ijk-cell--neg' : ''}`, 'aria-pressed': 'false', 'aria-label': `${row} times ${col} is ${text}` },
         text,
       );
-      button.addEventListener('click', () => tools.set({ row: row as Unit, col: col as Unit }));
+      button.addEventListener('click', () => tools.set({ row, col }));
       buttons.set(`${row}${col}`, button);
       tr.append(h('td', {}, button));
     });

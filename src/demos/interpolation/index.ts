@@ -146,7 +146,7 @@ export function compute(p: InterpolationParams) {
       longPath.push(...rotateVector(q, NOSE));
     }
   }
-  const method = p.method as Method;
+  const method = p.method;
   const speedNow = (m: Method): number => speeds[m][Math.min(SPEED_SAMPLES - 1, Math.floor(p.t * SPEED_SAMPLES))]!;
   const shortAngle = rotationAngleBetween(qA, qB);
   return {
@@ -231,7 +231,7 @@ export default defineDemo({
   ],
   compute,
   readouts(p, o) {
-    const m = p.method as Method;
+    const m = p.method;
     return [
       { label: 'A and B', tex: `A = ${texQuat(o.qA)},\\quad B = ${texQuat(o.qB)}` },
       {
@@ -252,7 +252,7 @@ export default defineDemo({
     ];
   },
   describe(p, o) {
-    const m = p.method as Method;
+    const m = p.method;
     const [short, long] = twoAngles(o.shortAngle, o.longAngle);
     const way =
       o.arc === 'tie'

@@ -84,8 +84,8 @@ export function createView({ track }: ViewTools): DemoView<InterpolationParams, 
       }
       const first = o.pathSlerp;
       const last = first.length - 3;
-      ends[0]!.m.position.set(first[0]!, first[1]!, first[2]!);
-      ends[1]!.m.position.set(first[last]!, first[last + 1]!, first[last + 2]!);
+      ends[0]!.m.position.set(first[0]!, first[1]!, first[2]);
+      ends[1]!.m.position.set(first[last]!, first[last + 1]!, first[last + 2]);
       for (const e of ends) e.l.position.copy(e.m.position).multiplyScalar(1.08);
       longLine.setPoints(o.pathLong);
       longLabel.visible = longLine.visible;

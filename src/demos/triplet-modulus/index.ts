@@ -147,7 +147,7 @@ export function compute(p: TripletModulusParams) {
     mod2 = normSquared(b);
     rhs = normSquared(q);
   } else {
-    const t = tripletMultiply(p.z1 as Triplet, p.z2 as Triplet, p.ij === '1' ? 1 : -1);
+    const t = tripletMultiply(p.z1, p.z2, p.ij === '1' ? 1 : -1);
     product = [...t];
     mod1 = tripletModulus(p.z1);
     mod2 = tripletModulus(p.z2);
@@ -222,7 +222,7 @@ export default defineDemo({
       const sq = (xs: readonly number[]): string => xs.map((x) => (x < 0 ? `(${texNum(x)})^2` : `${texNum(x)}^2`)).join(' + ');
       rows.push({
         label: 'Euler’s four-square identity',
-        tex: `(${sq(a!)})(${sq(b!)}) = ${sq(o.product)}`,
+        tex: `(${sq(a)})(${sq(b)}) = ${sq(o.product)}`,
         display: true,
       });
     } else {

@@ -32,13 +32,13 @@ export function setLabelAnchor(label: Sprite, x: number, y: number, z: number): 
 export function keepReadable(sprite: Sprite, renderer: WebGLRenderer, camera: Camera, baseX: number, baseY: number): void {
   const m = sprite.matrixWorld.elements;
   const boostNow = sprite.scale.y / baseY;
-  const worldHeight = Math.hypot(m[4] as number, m[5] as number, m[6] as number) / boostNow;
+  const worldHeight = Math.hypot(m[4], m[5], m[6]) / boostNow;
   labelAt.setFromMatrixPosition(sprite.matrixWorld).applyMatrix4(camera.matrixWorldInverse);
   const p = camera.projectionMatrix.elements;
-  const w = (p[11] as number) * labelAt.z + (p[15] as number);
+  const w = (p[11]) * labelAt.z + (p[15]);
   if (!(w > 0) || !(worldHeight > 0)) return;
   renderer.getCurrentViewport(labelViewport);
-  const devicePx = (worldHeight * (p[5] as number) * labelViewport.w) / (2 * w);
+  const devicePx = (worldHeight * (p[5]) * labelViewport.w) / (2 * w);
   const minPx = ((MIN_LABEL_CSS_PX * (LABEL_FONT_PX + LABEL_PAD_PX)) / LABEL_FONT_PX) * renderer.getPixelRatio();
   const boost = devicePx < minPx ? minPx / devicePx : 1;
   if (boost !== 1 || boostNow !== 1) {
@@ -66,21 +66,21 @@ function keepInView(sprite: Sprite, camera: Camera): void {
   const m = sprite.matrixWorld.elements;
   const p = camera.projectionMatrix.elements;
   const c = labelAt.setFromMatrixPosition(sprite.matrixWorld).applyMatrix4(camera.matrixWorldInverse);
-  const w = (p[11] as number) * c.z + (p[15] as number);
+  const w = (p[11]) * c.z + (p[15]);
   if (!(w > 0)) return;
   // Sprites face the camera: in view space the label is a rectangle of its world width and height, placed by its
   // `center` (the point of the rectangle at its position; 0.5, 0.5 unless a view says otherwise).
-  const width = Math.hypot(m[0] as number, m[1] as number, m[2] as number);
-  const height = Math.hypot(m[4] as number, m[5] as number, m[6] as number);
+  const width = Math.hypot(m[0], m[1], m[2]);
+  const height = Math.hypot(m[4], m[5], m[6]);
   const midX = c.x + (0.5 - sprite.center.x) * width;
   const midY = c.y + (0.5 - sprite.center.y) * height;
-  const halfX = ((p[0] as number) * width) / 2 / w;
-  const halfY = ((p[5] as number) * height) / 2 / w;
-  let ndcX = ((p[0] as number) * midX + (p[8] as number) * c.z + (p[12] as number)) / w;
-  let ndcY = ((p[5] as number) * midY + (p[9] as number) * c.z + (p[13] as number)) / w;
+  const halfX = ((p[0]) * width) / 2 / w;
+  const halfY = ((p[5]) * height) / 2 / w;
+  let ndcX = ((p[0]) * midX + (p[8]) * c.z + (p[12])) / w;
+  let ndcY = ((p[5]) * midY + (p[9]) * c.z + (p[13])) / w;
   // A margin round the point a label names, so that its halo clears an arrowhead there: a fifth of its height.
   const marginY = 0.2 * halfY;
-  const marginX = (marginY * (p[0] as number)) / (p[5] as number);
+  const marginX = (marginY * (p[0])) / (p[5]);
   // Over the point it names (a long label beyond an arrow's tip reaches back over the head): away from that point,
   // along the line from it to the label, until clear.
   const anchor = anchorNdc(sprite, camera);
@@ -98,8 +98,8 @@ function keepInView(sprite: Sprite, camera: Camera): void {
   sx += dx;
   sy += dy;
   if (sx === 0 && sy === 0) return;
-  c.x += (sx * w) / (p[0] as number);
-  c.y += (sy * w) / (p[5] as number);
+  c.x += (sx * w) / (p[0]);
+  c.y += (sy * w) / (p[5]);
   c.applyMatrix4(camera.matrixWorld);
   sprite.matrixWorld.setPosition(c);
 }

@@ -654,7 +654,7 @@ const CLAIMS: Record<string, Claim[]> = {
     {
       says: 'With a tilted axis such as (1, 2, 3), every printed formula fails.',
       check: () => {
-        const o = errata.compute(defaults(errata.params) as ErrataParams);
+        const o = errata.compute(defaults(errata.params));
         expect((defaults(errata.params) as ErrataParams).axis).toEqual([1, 2, 3]);
         // Six formulas and one sentence (§3's closure claim) are tried on the reader's numbers; at β = 60° the
         // sentence is not contradicted (Q·Q is not pure), and every formula is wrong.

@@ -42,7 +42,7 @@ describe('axis-angle-matrix compute', () => {
     const o = compute({ axis: [2, 3, 6], angle: 60, printed: false });
     expect(o.c).toBeCloseTo(0.5, 12);
     expect(o.s).toBeCloseTo(Math.sqrt(3) / 2, 12);
-    expect(o.unitAxis).toEqual([2 / 7, 3 / 7, 6 / 7].map((x) => expect.closeTo(x, 12)));
+    expect(o.unitAxis).toEqual([2 / 7, 3 / 7, 6 / 7].map((x): unknown => expect.closeTo(x, 12)));
     // First column by hand: (c + (1−c)ux², (1−c)ux uy + s uz, (1−c)ux uz − s uy).
     const [ux, uy, uz] = [2 / 7, 3 / 7, 6 / 7];
     const s = Math.sqrt(3) / 2;

@@ -61,7 +61,7 @@ describe('color-rotation: the paper’s experiment and the channel order', () =>
         const o = compute({ ...base, axis, angle, order: 'bgr', direction: 'ccw' });
         const m = new Matrix4().makeRotationAxis(new Vector3(...axis).normalize(), (-angle * Math.PI) / 180);
         const rows = m.clone().transpose().toArray();
-        close(o.effective, [rows[0]!, rows[1]!, rows[2]!, rows[4]!, rows[5]!, rows[6]!, rows[8]!, rows[9]!, rows[10]!]);
+        close(o.effective, [rows[0], rows[1], rows[2], rows[4], rows[5], rows[6], rows[8], rows[9], rows[10]]);
         for (const c of [[1, 0, 0], [0.2, 0.5, 0.9]] as [number, number, number][])
           close(turnColour(colourTurn(axis, angle, 'bgr', 'ccw'), c), threeTurn(axis, -angle, c).toArray());
       }
@@ -96,7 +96,7 @@ describe('color-rotation: the CPU path and the images', () => {
       [[1, 1, 1], 60, 'rgb', 'ccw'],
       [[1, -2, 0.5], 137, 'bgr', 'cw'],
     ] as const) {
-      const turn = colourTurn(axis as unknown as [number, number, number], angle, order, direction);
+      const turn = colourTurn(axis, angle, order, direction);
       const { data, clipped } = rotateImageCpu(img, turn);
       const sense = (order === 'bgr' ? -1 : 1) * (direction === 'cw' ? -1 : 1);
       const m = new Matrix3().setFromMatrix4(new Matrix4().makeRotationAxis(new Vector3(...axis).normalize(), (sense * angle * Math.PI) / 180));

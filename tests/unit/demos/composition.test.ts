@@ -95,7 +95,7 @@ describe('composition: the verdict on PQ and QP (issue 16)', () => {
 
   it('half-turns about i and j: PQ = k, QP = −k, the same rotation but opposite quaternions (the old words said "parallel")', () => {
     const preset = demo.presets!.find((x) => x.label === 'Half-turns about i and j')!;
-    const p = { ...base, ...preset.params } as CompositionParams;
+    const p = { ...base, ...preset.params };
     const o = compute(p);
     [0, 0, 0, 1].forEach((x, i) => expect(o.PQ[i]).toBeCloseTo(x, 12));
     [0, 0, 0, -1].forEach((x, i) => expect(o.QP[i]).toBeCloseTo(x, 12));
@@ -133,7 +133,7 @@ describe('composition: the verdict on PQ and QP (issue 16)', () => {
       [[0, 0, 1], 180, [0, 0, -2], 180, 'equal'],
       [[0.2, 0.2, 0.2], 30, [1, 1, 1], 200, 'equal'],
     ];
-    for (const [axisP, angleP, axisQ, angleQ, order] of cases) expect(compute(at(axisP, angleP, axisQ, angleQ)).order, `${axisP} ${angleP} / ${axisQ} ${angleQ}`).toBe(order);
+    for (const [axisP, angleP, axisQ, angleQ, order] of cases) expect(compute(at(axisP, angleP, axisQ, angleQ)).order, `${axisP.join(',')} ${angleP} / ${axisQ.join(',')} ${angleQ}`).toBe(order);
   });
 
   it('agrees with its definition, worked with three.js, over random parameters and the edges', () => {

@@ -33,8 +33,8 @@ describe('conjugate-norm-inverse compute', () => {
         expect(o.normSquared).toBeCloseTo(n2, 12);
         expect(o.normPQ).toBeCloseTo(Math.sqrt(p[0] ** 2 + p[1] ** 2 + p[2] ** 2 + p[3] ** 2) * Math.sqrt(n2), 9);
         if (n2 === 0) return;
-        expect(o.product).toEqual([1, 0, 0, 0].map((x) => expect.closeTo(x, 9)));
-        expect(o.productLeft).toEqual([1, 0, 0, 0].map((x) => expect.closeTo(x, 9)));
+        expect(o.product).toEqual([1, 0, 0, 0].map((x): unknown => expect.closeTo(x, 9)));
+        expect(o.productLeft).toEqual([1, 0, 0, 0].map((x): unknown => expect.closeTo(x, 9)));
       }),
     );
   });
@@ -42,7 +42,7 @@ describe('conjugate-norm-inverse compute', () => {
   it('a unit quaternion is marked, and its inverse is its conjugate', () => {
     const o = compute({ q: [0.5, 0.5, 0.5, 0.5], p: [2, 1, 0, 2] });
     expect(o.isUnit).toBe(true);
-    expect(o.inverse).toEqual(o.conjugate.map((x) => expect.closeTo(x, 12)));
+    expect(o.inverse).toEqual(o.conjugate.map((x): unknown => expect.closeTo(x, 12)));
     expect(demo.describe({ q: [0.5, 0.5, 0.5, 0.5], p: [2, 1, 0, 2] }, o)).toContain('a unit quaternion');
   });
 
@@ -55,7 +55,7 @@ describe('conjugate-norm-inverse compute', () => {
     const shown = JSON.stringify([demo.readouts(params, o), demo.describe(params, o), o]);
     expect(shown).not.toMatch(/NaN|Infinity/);
     expect(demo.describe(params, o)).toBe('q = 0 has conjugate 0 and norm 0, and no inverse: nothing times 0 gives 1.');
-    expect(demo.readouts(params, o).find((r) => r.label === 'Inverse')).toMatchObject({ text: expect.stringContaining('no inverse') });
+    expect(demo.readouts(params, o).find((r) => r.label === 'Inverse')).toMatchObject({ text: expect.stringContaining('no inverse') as unknown });
     expect(viewScale(0)).toBe(1.25);
   });
 

@@ -290,7 +290,7 @@ describe('gimbal-lock turn buttons: the jumps of the three angles', () => {
         expect(note).toContain('had to change by');
         // Off the lock the angles are unique up to whole turns: three.js's own Euler angles of the
         // new orientation are the same, so no other slider setting needed a smaller jump.
-        const byAxis = new Euler().setFromQuaternion(expected, order as ThreeOrder);
+        const byAxis = new Euler().setFromQuaternion(expected, order);
         const three: Record<string, number> = { X: (byAxis.x * 180) / Math.PI, Y: (byAxis.y * 180) / Math.PI, Z: (byAxis.z * 180) / Math.PI };
         const mine = { yaw: t.after.yaw, pitch: t.after.pitch, roll: t.after.roll };
         const theirs = { yaw: three[order[0]!]!, pitch: three[order[1]!]!, roll: three[order[2]!]! };

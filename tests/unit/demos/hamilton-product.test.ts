@@ -37,12 +37,12 @@ describe('hamilton-product compute', () => {
         const pv = new Vector3(p[1], p[2], p[3]);
         const qv = new Vector3(q[1], q[2], q[3]);
         const cross = pv.clone().cross(qv);
-        expect(o.pq).toEqual(threeProduct(p, q).map((x) => expect.closeTo(x, 9)));
-        expect(o.qp).toEqual(threeProduct(q, p).map((x) => expect.closeTo(x, 9)));
+        expect(o.pq).toEqual(threeProduct(p, q).map((x): unknown => expect.closeTo(x, 9)));
+        expect(o.qp).toEqual(threeProduct(q, p).map((x): unknown => expect.closeTo(x, 9)));
         expect(o.pq[0]).toBeCloseTo(p[0] * q[0] - pv.dot(qv), 9);
         const vec = qv.clone().multiplyScalar(p[0]).add(pv.clone().multiplyScalar(q[0])).add(cross);
-        expect([o.pq[1], o.pq[2], o.pq[3]]).toEqual([vec.x, vec.y, vec.z].map((x) => expect.closeTo(x, 9)));
-        expect(o.difference).toEqual([0, 2 * cross.x, 2 * cross.y, 2 * cross.z].map((x) => expect.closeTo(x, 9)));
+        expect([o.pq[1], o.pq[2], o.pq[3]]).toEqual([vec.x, vec.y, vec.z].map((x): unknown => expect.closeTo(x, 9)));
+        expect(o.difference).toEqual([0, 2 * cross.x, 2 * cross.y, 2 * cross.z].map((x): unknown => expect.closeTo(x, 9)));
       }),
     );
   });
@@ -96,7 +96,7 @@ describe('hamilton-product: the commute verdict (issue 16)', () => {
     );
     fc.assert(
       fc.property(pair, ([p, q]) => {
-        const P = p as Q4;
+        const P = p;
         const Q = q as Q4;
         const o = compute({ p: P, q: Q });
         const pq = threeProduct(P, Q);

@@ -41,7 +41,7 @@ describe('rotate-vector encodings', () => {
 
   it("the paper's preset turns j to k and says 90°; with Q* v Q to −k", () => {
     const preset = demo.presets!.find((p) => p.label.startsWith("The paper's example"))!;
-    const p = { ...base, ...preset.params } as RotateVectorParams;
+    const p = { ...base, ...preset.params };
     expect(p.angle).toBe(45);
     const o = compute(p);
     expect(demo.describe(p, o)).toBe('j rotated 90° about i gives k.');

@@ -55,7 +55,7 @@ describe('triplet-modulus compute', () => {
         const o = compute({ ...base, z1, z2, z1k, z2k, fourth: true });
         expect(o.holds).toBe(true);
         const t = new Quaternion(z1[1], z1[2], z1k, z1[0]).multiply(new Quaternion(z2[1], z2[2], z2k, z2[0]));
-        expect(o.product).toEqual([t.w, t.x, t.y, t.z].map((x) => expect.closeTo(x, 9)));
+        expect(o.product).toEqual([t.w, t.x, t.y, t.z].map((x): unknown => expect.closeTo(x, 9)));
       }),
     );
   });

@@ -35,7 +35,7 @@ const close = (a: readonly number[], b: readonly number[], digits = 9): void => 
 
 describe('why-sandwich', () => {
   it('has valid defaults and presets', () => {
-    for (const spec of demo.params) expect(isValid(spec, base[spec.name as keyof WhySandwichParams] as never)).toBe(true);
+    for (const spec of demo.params) expect(isValid(spec, base[spec.name] as never)).toBe(true);
     for (const preset of demo.presets ?? []) {
       for (const [k, v] of Object.entries(preset.params)) expect(isValid(demo.params.find((s) => s.name === k)!, v as never), k).toBe(true);
     }
@@ -297,7 +297,7 @@ function checkEffectWords(p: WhySandwichParams, words: string): void {
   } else if ((m = /^turns every v by (\S+)° about (\S+|\(.+?\))( \(the same as (\S+)° about (\S+|\(.+?\))\)| \(a full turn, the same as no turn\))?( and multiplies it by (\S+(?: × 10\S+)?))?$/.exec(words))) {
     const angle = parseNumber(m[1]!).value;
     const axis = parseAxis(m[2]!);
-    PROBES.forEach((u, i) => expect(dist(image(i), turnBy(u, angle, axis).map((x) => sign * x)), `probe ${i} turned by ${angle}° about ${axis}`).toBeLessThan(WORD_TOL));
+    PROBES.forEach((u, i) => expect(dist(image(i), turnBy(u, angle, axis).map((x) => sign * x)), `probe ${i} turned by ${angle}° about ${axis.join(',')}`).toBeLessThan(WORD_TOL));
     if (m[4]) {
       const same = parseNumber(m[4]).value;
       expect(same).toBeGreaterThanOrEqual(0);

@@ -13,7 +13,7 @@ describe('readNumber', () => {
   });
   it('refuses text, NaN, Infinity, hex, empty and non-strings', () => {
     for (const bad of ['', ' ', 'abc', 'NaN', 'Infinity', '-Infinity', '0x10', '1,5', '1e999', '<b>1</b>', '1 2', null, undefined, {}, [], NaN, Infinity]) {
-      expect(readNumber(bad), String(bad)).toBeUndefined();
+      expect(readNumber(bad), typeof bad === 'number' || typeof bad === 'string' || bad == null ? String(bad) : JSON.stringify(bad)).toBeUndefined();
     }
   });
 });

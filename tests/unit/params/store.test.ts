@@ -15,7 +15,7 @@ describe('store', () => {
   });
   it('ignores undefined and unknown keys', () => {
     const store = createStore({ angle: 90 });
-    expect(store.set({ angle: undefined } as never)).toBe(false);
+    expect(store.set({ angle: undefined })).toBe(false);
     expect(store.set({ nope: 1 } as never)).toBe(false);
     expect(store.get()).toEqual({ angle: 90 });
   });

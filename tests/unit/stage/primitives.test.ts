@@ -118,7 +118,7 @@ describe('flatCamera and setZoom', () => {
 
   it('zooms without moving the camera, and leaves an unchanged zoom alone', () => {
     const { camera } = standardScene(track, { eye: [4.3, 2.9, 2.6], axes: false });
-    const before = camera.projectionMatrix.elements[0]!;
+    const before = camera.projectionMatrix.elements[0];
     setZoom(camera, 0.5);
     expect(camera.zoom).toBe(0.5);
     expect(camera.projectionMatrix.elements[0]).toBeCloseTo(before * 0.5, 12);

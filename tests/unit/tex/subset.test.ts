@@ -29,7 +29,7 @@ function arbitrary(spec: ParamSpec): fc.Arbitrary<ParamValue> {
 }
 
 function texErrors(demo: AnyDemo, params: Record<string, ParamValue>): string[] {
-  const out = demo.compute(params as never);
+  const out = demo.compute(params);
   return demo
     .readouts(params as never, out)
     .flatMap((r) => ('tex' in r ? parseTex(r.tex).errors.map((e) => `${e} in ${r.tex}`) : []));
