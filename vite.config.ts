@@ -37,6 +37,25 @@ function singleFile(): PluginOption[] {
     viteSingleFile({ useRecommendedBuildConfig: false, outputFileName: SINGLE_FILE }),
     {
       name: 'quaternion-explainer:single-file-only',
+      // The plugin keeps the attributes of the tags it replaced: `crossorigin` means nothing on inline code,
+      // and `rel` is not an attribute of <style>. An inlined text that closed its own tag early would end it.
+      enforce: 'post',
+      generateBundle: {
+        order: 'post',
+        handler(_options, bundle) {
+          const page = bundle[SINGLE_FILE];
+          if (page?.type !== 'asset' || typeof page.source !== 'string') return;
+          const html = page.source
+            .replace(/<script type="module" crossorigin>/g, '<script type="module">')
+            .replace(/<style rel="stylesheet" crossorigin>/g, '<style>');
+          for (const tag of ['script', 'style']) {
+            const opened = html.split(`<${tag}`).length - 1;
+            const closed = html.split(`</${tag}`).length - 1;
+            if (opened !== closed) this.error(`the single file's inlined ${tag} contains "</${tag}", which would end it early`);
+          }
+          page.source = html;
+        },
+      },
       writeBundle(_options, bundle) {
         const beside = Object.keys(bundle).filter((name) => name !== SINGLE_FILE);
         if (beside.length) this.error(`the single file still needs ${beside.join(', ')} beside it`);
