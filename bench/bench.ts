@@ -89,7 +89,7 @@ rows.push({
     for (let i = 0; i < n; i++) {
       const r = glQuat.multiply(glQuat.create(), glA[i & MASK] as glQuat, glB[(i + 7) & MASK] as glQuat);
       ring[i & MASK] = r;
-      s += r[3] as number;
+      s += r[3];
     }
     return s;
   },
@@ -120,7 +120,7 @@ rows.push({
     let s = 0;
     for (let i = 0; i < n; i++) {
       glQuat.multiply(gQ, glA[i & MASK] as glQuat, glB[(i + 7) & MASK] as glQuat);
-      s += gQ[3] as number;
+      s += gQ[3];
     }
     return s;
   },
@@ -157,7 +157,7 @@ rows.push({
     for (let i = 0; i < n; i++) {
       const r = glVec3.transformQuat(glVec3.create(), glV[(i + 3) & MASK] as glVec3, glA[i & MASK] as glQuat);
       ring[i & MASK] = r;
-      s += r[0] as number;
+      s += r[0];
     }
     return s;
   },
@@ -185,7 +185,7 @@ rows.push({
     let s = 0;
     for (let i = 0; i < n; i++) {
       glVec3.transformQuat(gV, glV[(i + 3) & MASK] as glVec3, glA[i & MASK] as glQuat);
-      s += gV[0] as number;
+      s += gV[0];
     }
     return s;
   },
@@ -213,7 +213,7 @@ rows.push({
     for (let i = 0; i < n; i++) {
       const r = new THREE.Matrix4().makeRotationFromQuaternion(threeA[i & MASK] as THREE.Quaternion);
       ring[i & MASK] = r;
-      s += r.elements[1] as number;
+      s += r.elements[1];
     }
     return s;
   },
@@ -222,7 +222,7 @@ rows.push({
     for (let i = 0; i < n; i++) {
       const r = glMat3.fromQuat(glMat3.create(), glA[i & MASK] as glQuat);
       ring[i & MASK] = r;
-      s += r[1] as number;
+      s += r[1];
     }
     return s;
   },
@@ -242,7 +242,7 @@ rows.push({
     let s = 0;
     for (let i = 0; i < n; i++) {
       tM4.makeRotationFromQuaternion(threeA[i & MASK] as THREE.Quaternion);
-      s += tM4.elements[1] as number;
+      s += tM4.elements[1];
     }
     return s;
   },
@@ -250,7 +250,7 @@ rows.push({
     let s = 0;
     for (let i = 0; i < n; i++) {
       glMat3.fromQuat(gM, glA[i & MASK] as glQuat);
-      s += gM[1] as number;
+      s += gM[1];
     }
     return s;
   },
@@ -283,7 +283,7 @@ rows.push({
     for (let i = 0; i < n; i++) {
       const r = glQuat.slerp(glQuat.create(), glA[i & MASK] as glQuat, glB[(i + 5) & MASK] as glQuat, ts[(i + 11) & MASK] as number);
       ring[i & MASK] = r;
-      s += r[3] as number;
+      s += r[3];
     }
     return s;
   },
@@ -311,7 +311,7 @@ rows.push({
     let s = 0;
     for (let i = 0; i < n; i++) {
       glQuat.slerp(gQ, glA[i & MASK] as glQuat, glB[(i + 5) & MASK] as glQuat, ts[(i + 11) & MASK] as number);
-      s += gQ[3] as number;
+      s += gQ[3];
     }
     return s;
   },
@@ -356,7 +356,7 @@ rows.push({
     for (let i = 0; i < n; i++) {
       const d = src.slice();
       glMat3.fromQuat(gM3, glA[i & MASK] as glQuat);
-      glVec3.forEach(d as unknown as number[], 0, 0, 0, glVec3.transformMat3 as never, gM3);
+      glVec3.forEach(d, 0, 0, 0, glVec3.transformMat3, gM3);
       batchRing[i & 1] = d;
       s += d[i % d.length] as number;
     }
@@ -388,7 +388,7 @@ rows.push({
     let s = 0;
     for (let i = 0; i < n; i++) {
       glMat3.fromQuat(gM3, glA[i & MASK] as glQuat);
-      glVec3.forEach(glBuf as unknown as number[], 0, 0, 0, glVec3.transformMat3 as never, gM3);
+      glVec3.forEach(glBuf, 0, 0, 0, glVec3.transformMat3, gM3);
       s += glBuf[i % glBuf.length] as number;
     }
     return s;
@@ -449,7 +449,7 @@ function measureRow(row: Row): RowResult {
       const n = ns[c] as number;
       const ms = time(loops[c] as Loop, n);
       round[c] = (n * 1000) / ms;
-      (samples[c] as number[]).push(round[c] as number);
+      (samples[c] as number[]).push(round[c]);
     }
     vsThree.push((round[0] as number) / (round[1] as number));
     vsGl.push((round[0] as number) / (round[2] as number));
@@ -466,7 +466,7 @@ const fmtOps = (x: number): string => {
   return x.toFixed(1);
 };
 
-export async function main(): Promise<void> {
+export function main(): void {
   const cpus = os.cpus();
   console.log(`# Quaternion math benchmark`);
   console.log('');

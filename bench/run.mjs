@@ -6,4 +6,4 @@ if (typeof globalThis.gc !== 'function') {
   console.warn('note: run with node --expose-gc (npm run bench does) so the heap is collected between samples');
 }
 const mod = await import(url);
-await mod.main();
+mod.main();

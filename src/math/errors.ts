@@ -69,12 +69,19 @@ export function invalid(fn: string, ...specs: unknown[]): never {
   throw new RangeError(`${fn}: result is not finite (overflow) for ${shown.join(', ')}`);
 }
 
-/** True when all four numbers are finite (NaN and ±Infinity fail). */
+/**
+ * True when all four numbers are finite (NaN and ±Infinity fail). The fast functions call it on every result, so it
+ * tests the sum first: in the common case that is three additions and one test, where testing each number is four
+ * tests and four branches. A NaN or infinite number makes the sum non-finite, but so can finite numbers whose sum
+ * overflows (1e308 + 1e308): a non-finite sum is only the reason to test each number.
+ */
 export function finite4(a: number, b: number, c: number, d: number): boolean {
+  if (Number.isFinite(a + b + c + d)) return true;
   return Number.isFinite(a) && Number.isFinite(b) && Number.isFinite(c) && Number.isFinite(d);
 }
 
-/** True when all three numbers are finite. */
+/** True when all three numbers are finite: the sum first, as in finite4, then each one only if the sum is not. */
 export function finite3(a: number, b: number, c: number): boolean {
+  if (Number.isFinite(a + b + c)) return true;
   return Number.isFinite(a) && Number.isFinite(b) && Number.isFinite(c);
 }

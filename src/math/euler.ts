@@ -1,7 +1,8 @@
 // Responsibility: Tait–Bryan Euler angles (six intrinsic orders) to and from quaternions, and gimbal-lock detection.
 
 import { fmt, requireArray, requireFinite, requireOut } from './errors.ts';
-import type { MutableQuat, Quat, QuatOut, Vec3, Vec3Out } from './types.ts';
+import { result3, result4 } from './result.ts';
+import type { Quat, QuatOut, Vec3, Vec3Out } from './types.ts';
 
 /** The six Tait–Bryan orders. 'XYZ' means intrinsic X, then Y, then Z: q = qX(a)·qY(b)·qZ(c), R = Rx(a)Ry(b)Rz(c). */
 export const EULER_ORDERS = Object.freeze(['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'] as const);
@@ -49,12 +50,7 @@ export function fromEuler(angles: Vec3, order: EulerOrder, out?: QuatOut): Quat 
   const r1 = i === 1 ? ri : j === 1 ? rj : rk;
   const r2 = i === 2 ? ri : j === 2 ? rj : rk;
   const r3 = i === 3 ? ri : j === 3 ? rj : rk;
-  if (out === undefined) return [r0, r1, r2, r3];
-  out[0] = r0;
-  out[1] = r1;
-  out[2] = r2;
-  out[3] = r3;
-  return out;
+  return result4(out, r0, r1, r2, r3);
 }
 
 /** Below this ratio of the two half-angle pair lengths toEuler treats q as exactly locked (|b| = π/2 in double precision). */
@@ -67,19 +63,13 @@ function wrapPi(x: number): number {
 }
 
 /** Components of q rescaled by its largest |q_i| and permuted to the order's frame [w, x', y', z'] (z' sign-fixed by parity). */
-function framed(fn: string, q: Quat, axes: Axes): MutableQuat {
+function framed(fn: string, q: Quat, axes: Axes): Quat {
   requireArray(fn, 'q', q, 4);
   const m = Math.max(Math.abs(q[0]), Math.abs(q[1]), Math.abs(q[2]), Math.abs(q[3]));
   if (m === 0) throw new RangeError(`${fn}: q must be a non-zero quaternion, got ${fmt(q)}`);
   const [i, j, k, e] = axes;
-  const w = q[0] / m, x = q[i] / m, y = q[j] / m, z = (e * q[k]) / m;
-  frame[0] = w;
-  frame[1] = x;
-  frame[2] = y;
-  frame[3] = z;
-  return frame;
+  return [q[0] / m, q[i] / m, q[j] / m, (e * q[k]) / m];
 }
-const frame: MutableQuat = [0, 0, 0, 0];
 
 /**
  * Euler angles [a, b, c] (radians; a, c ∈ (−π, π], b ∈ [−π/2, π/2]) of any non-zero q for `order`, from atan2 of
@@ -111,11 +101,7 @@ export function toEuler(q: Quat, order: EulerOrder, out?: Vec3Out): Vec3 | Vec3O
     a = wrapPi(half + diff);
     c = wrapPi(axes[3] * (half - diff));
   }
-  if (out === undefined) return [a, b, c];
-  out[0] = a;
-  out[1] = b;
-  out[2] = c;
-  return out;
+  return result3(out, a, b, c);
 }
 
 /** How close q is to gimbal lock for `order`. */

@@ -1,6 +1,6 @@
 // Responsibility: the public entry point of the quaternion math module; pins its conventions and re-exports the API.
 //
-// Conventions (each one is proved by tests/unit/math/conventions.test.ts):
+// Conventions (each one is proved by tests/unit/math/index.test.ts):
 //  1. Quat = [q0, q1, q2, q3], scalar FIRST: exactly the paper's Q = q0 + q1 i + q2 j + q3 k (eq. 2).
 //     (three.js and gl-matrix store [x, y, z, w], scalar last.)
 //  2. multiply(p, q) is the Hamilton product PQ (eq. 5–6) with ij = k, jk = i, ki = j (eq. 4). As rotations,

@@ -1,6 +1,7 @@
 // Responsibility: interpolation between unit quaternions (slerp, nlerp), always along the shorter arc.
 
 import { fmt, requireArray, requireFinite } from './errors.ts';
+import { result4 } from './result.ts';
 import type { Quat, QuatOut } from './types.ts';
 
 /** Above this a·b (half-angle below ~18°) slerp takes the angle from |a − b| by asin instead of from a·b by acos. */
@@ -18,35 +19,19 @@ const UNIT_TOLERANCE = 1e-6;
 export function slerp(a: Quat, b: Quat, t: number): Quat;
 export function slerp<O extends QuatOut>(a: Quat, b: Quat, t: number, out: O): O;
 export function slerp(a: Quat, b: Quat, t: number, out?: QuatOut): Quat | QuatOut {
-  const a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3];
-  const b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
-  const d = a0 * b0 + a1 * b1 + a2 * b2 + a3 * b3;
-  slerpWeights(a, b, d, t);
-  const wa = weights[0], wb = weights[1];
-  const r0 = wa * a0 + wb * b0, r1 = wa * a1 + wb * b1, r2 = wa * a2 + wb * b2, r3 = wa * a3 + wb * b3;
-  if (!(Math.abs(r0 * r0 + r1 * r1 + r2 * r2 + r3 * r3 - 1) <= UNIT_TOLERANCE)) slerpInvalid(a, b, t);
-  if (out === undefined) return [r0, r1, r2, r3];
-  out[0] = r0;
-  out[1] = r1;
-  out[2] = r2;
-  out[3] = r3;
-  return out;
+  const dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+  const sign = dot < 0 ? -1 : 1;
+  const d = dot * sign;
+  // A NaN d (from a bad input) takes the narrow branch, whose blend then fails its unit check.
+  if (d < SLERP_ACOS_LIMIT) return wideArc(a, b, sign, d, t, out);
+  return narrowArc(a, b, sign, d, t, out);
 }
-
-/** slerp's blend weights for a and b (the one for b carrying the shorter-arc sign), into `weights`. */
-const weights: [number, number] = [0.5, 0.5];
 
 /**
  * Wide arcs: θ = acos(|a·b|) and w_a = sin((1 − t)θ)/sin θ, w_b = sin(tθ)/sin θ. For t ∈ [0, 1] one sine suffices:
  * the smaller of the two angles x ≤ θ/2 ≤ π/4 gets sin x, and the other weight is cos x − cos θ · sin x / sin θ.
  */
-function slerpWeights(a: Quat, b: Quat, dot: number, t: number): void {
-  const sign = dot < 0 ? -1 : 1;
-  const d = dot * sign;
-  if (!(d < SLERP_ACOS_LIMIT)) {
-    narrowArcWeights(a, b, sign, d, t);
-    return;
-  }
+function wideArc(a: Quat, b: Quat, sign: number, d: number, t: number, out: QuatOut | undefined): Quat | QuatOut {
   const theta = Math.acos(d);
   const k = 1 / Math.sqrt((1 - d) * (1 + d));
   let wa: number, wb: number;
@@ -62,25 +47,28 @@ function slerpWeights(a: Quat, b: Quat, dot: number, t: number): void {
     wa = Math.sin((1 - t) * theta) * k;
     wb = Math.sin(t * theta) * k;
   }
-  weights[0] = wa;
-  weights[1] = wb * sign;
+  return blend(a, b, t, wa, wb * sign, out);
 }
 
 /** Narrow arcs (|a·b| ≥ SLERP_ACOS_LIMIT): θ = 2·asin(|a − sign·b|/2), or nlerp's weights below SLERP_NLERP_LIMIT. */
-function narrowArcWeights(a: Quat, b: Quat, sign: number, dot: number, t: number): void {
+function narrowArc(a: Quat, b: Quat, sign: number, d: number, t: number, out: QuatOut | undefined): Quat | QuatOut {
   const d0 = a[0] - sign * b[0], d1 = a[1] - sign * b[1], d2 = a[2] - sign * b[2], d3 = a[3] - sign * b[3];
   const h = 0.5 * Math.sqrt(d0 * d0 + d1 * d1 + d2 * d2 + d3 * d3);
   if (h > SLERP_NLERP_LIMIT) {
     const theta = 2 * Math.asin(h);
     const k = 1 / (2 * h * Math.sqrt(1 - h * h));
-    weights[0] = Math.sin((1 - t) * theta) * k;
-    weights[1] = Math.sin(t * theta) * k * sign;
-  } else {
-    const u = 1 - t;
-    const f = 1 / Math.sqrt(u * u + t * t + 2 * u * t * dot);
-    weights[0] = u * f;
-    weights[1] = t * f * sign;
+    return blend(a, b, t, Math.sin((1 - t) * theta) * k, Math.sin(t * theta) * k * sign, out);
   }
+  const u = 1 - t;
+  const f = 1 / Math.sqrt(u * u + t * t + 2 * u * t * d);
+  return blend(a, b, t, u * f, t * f * sign, out);
+}
+
+/** w_a a + w_b b (w_b carrying the shorter-arc sign), checked to be unit: the check that catches bad a, b or t. */
+function blend(a: Quat, b: Quat, t: number, wa: number, wb: number, out: QuatOut | undefined): Quat | QuatOut {
+  const r0 = wa * a[0] + wb * b[0], r1 = wa * a[1] + wb * b[1], r2 = wa * a[2] + wb * b[2], r3 = wa * a[3] + wb * b[3];
+  if (!(Math.abs(r0 * r0 + r1 * r1 + r2 * r2 + r3 * r3 - 1) <= UNIT_TOLERANCE)) slerpInvalid(a, b, t);
+  return result4(out, r0, r1, r2, r3);
 }
 
 function slerpInvalid(a: Quat, b: Quat, t: number): never {
@@ -125,11 +113,5 @@ export function nlerp(a: Quat, b: Quat, t: number, out?: QuatOut): Quat | QuatOu
     nlerpInvalid(a, b, t);
   }
   const f = 1 / n;
-  const r0 = n0 * f, r1 = n1 * f, r2 = n2 * f, r3 = n3 * f;
-  if (out === undefined) return [r0, r1, r2, r3];
-  out[0] = r0;
-  out[1] = r1;
-  out[2] = r2;
-  out[3] = r3;
-  return out;
+  return result4(out, n0 * f, n1 * f, n2 * f, n3 * f);
 }

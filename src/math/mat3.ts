@@ -1,6 +1,7 @@
 // Responsibility: row-major 3×3 / 4×4 matrix helpers (identity, transpose, products, embedding, comparison).
 
-import { invalid, requireArray, requireOut } from './errors.ts';
+import { finite3, invalid, requireArray, requireOut } from './errors.ts';
+import { result3 } from './result.ts';
 import type { Mat3, Mat3Out, Mat4, Mat4Out, Vec3, Vec3Out } from './types.ts';
 
 /** The 3×3 identity. */
@@ -37,15 +38,8 @@ export function multiplyMat3Vec3(m: Mat3, v: Vec3, out?: Vec3Out): Vec3 | Vec3Ou
   const rx = m[0] * x + m[1] * y + m[2] * z;
   const ry = m[3] * x + m[4] * y + m[5] * z;
   const rz = m[6] * x + m[7] * y + m[8] * z;
-  const s = rx + ry + rz;
-  if (s - s !== 0 && !(Number.isFinite(rx) && Number.isFinite(ry) && Number.isFinite(rz))) {
-    invalid('multiplyMat3Vec3', 'm', m, 9, 'v', v, 3);
-  }
-  if (out === undefined) return [rx, ry, rz];
-  out[0] = rx;
-  out[1] = ry;
-  out[2] = rz;
-  return out;
+  if (!finite3(rx, ry, rz)) invalid('multiplyMat3Vec3', 'm', m, 9, 'v', v, 3);
+  return result3(out, rx, ry, rz);
 }
 
 /** Matrix product A · B (apply B first, then A). */

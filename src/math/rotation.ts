@@ -1,8 +1,11 @@
 // Responsibility: quaternions as rotation operators (paper §3–§5): axis–angle, the sandwich Q v Q*, rotation matrices.
 
 import { fmt, invalid, requireArray, requireFinite, requireOut } from './errors.ts';
+import { mat3ToMat4 } from './mat3.ts';
 import { conjugate, multiply, pure } from './quat.ts';
-import type { Mat3, Mat3Out, Mat4, Mat4Out, MutableMat3, MutableQuat, Quat, QuatOut, Vec3, Vec3Out } from './types.ts';
+import { result3, result4 } from './result.ts';
+import type { Mat3, Mat3Out, Mat4, Mat4Out, Quat, QuatOut, Vec3, Vec3Out } from './types.ts';
+import { unit3 } from './vec3.ts';
 
 /** Result of toAxisAngle: a unit axis and an angle in radians in [0, π]. */
 export interface AxisAngle {
@@ -15,30 +18,20 @@ export interface AxisAngleOut {
   angle: number;
 }
 
-/** Validates a rotation axis and writes its unit vector into `unitAxis` (rescaled first, so tiny or huge axes stay exact). */
-function toUnitAxis(fn: string, axis: unknown): void {
+/** Validates a rotation axis and returns its unit vector (the axis need not be unit; see unit3 for tiny or huge ones). */
+function toUnitAxis(fn: string, axis: unknown): Vec3 {
   if (!(Array.isArray(axis) || ArrayBuffer.isView(axis)) || (axis as ArrayLike<unknown>).length !== 3) {
     throw new TypeError(`${fn}: axis must be an array of 3 numbers, got ${fmt(axis)}`);
   }
   const a = axis as ArrayLike<unknown>;
-  let x = a[0], y = a[1], z = a[2];
+  const x = a[0], y = a[1], z = a[2];
   if (typeof x !== 'number' || typeof y !== 'number' || typeof z !== 'number') {
     throw new TypeError(`${fn}: axis must be an array of 3 numbers, got ${fmt(axis)}`);
   }
-  let len = Math.sqrt(x * x + y * y + z * z);
-  if (!(len > 1e-145 && len < 1e145)) {
-    const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-    if (!(m > 0 && m < Infinity)) {
-      throw new RangeError(`${fn}: axis must be a non-zero finite vector, got ${fmt(axis)}`);
-    }
-    x /= m; y /= m; z /= m;
-    len = Math.sqrt(x * x + y * y + z * z);
-  }
-  unitAxis[0] = x / len;
-  unitAxis[1] = y / len;
-  unitAxis[2] = z / len;
+  const u = unit3(x, y, z);
+  if (u === undefined) throw new RangeError(`${fn}: axis must be a non-zero finite vector, got ${fmt(axis)}`);
+  return u;
 }
-const unitAxis: [number, number, number] = [0, 0, 0];
 
 /**
  * Unit quaternion for a counter-clockwise turn by `angle` radians about `axis` (right-hand rule):
@@ -47,18 +40,12 @@ const unitAxis: [number, number, number] = [0, 0, 0];
 export function fromAxisAngle(axis: Vec3, angle: number): Quat;
 export function fromAxisAngle<O extends QuatOut>(axis: Vec3, angle: number, out: O): O;
 export function fromAxisAngle(axis: Vec3, angle: number, out?: QuatOut): Quat | QuatOut {
-  toUnitAxis('fromAxisAngle', axis);
+  const u = toUnitAxis('fromAxisAngle', axis);
   requireFinite('fromAxisAngle', 'angle', angle);
   requireOut('fromAxisAngle', out, 4);
   const h = angle / 2;
   const s = Math.sin(h);
-  const r0 = Math.cos(h), r1 = unitAxis[0] * s, r2 = unitAxis[1] * s, r3 = unitAxis[2] * s;
-  if (out === undefined) return [r0, r1, r2, r3];
-  out[0] = r0;
-  out[1] = r1;
-  out[2] = r2;
-  out[3] = r3;
-  return out;
+  return result4(out, Math.cos(h), u[0] * s, u[1] * s, u[2] * s);
 }
 
 /**
@@ -100,19 +87,11 @@ export function toAxisAngle(q: Quat, out?: AxisAngleOut): AxisAngle | AxisAngleO
   return out;
 }
 
-const sV: MutableQuat = [0, 0, 0, 0];
-const sC: MutableQuat = [0, 0, 0, 0];
-const sT: MutableQuat = [0, 0, 0, 0];
-const sR: MutableQuat = [0, 0, 0, 0];
-
-/** Q (0 + v) Q* as two literal Hamilton products, left in the module scratch sR. */
-function sandwichIntoScratch(fn: string, q: Quat, v: Vec3): MutableQuat {
+/** Q (0 + v) Q*, literally two Hamilton products (§3); q and v are checked first, in the name of `fn`. */
+function sandwichProduct(fn: string, q: Quat, v: Vec3): Quat {
   requireArray(fn, 'q', q, 4);
   requireArray(fn, 'v', v, 3);
-  pure(v, sV);
-  conjugate(q, sC);
-  multiply(q, sV, sT);
-  return multiply(sT, sC, sR);
+  return multiply(multiply(q, pure(v)), conjugate(q));
 }
 
 /**
@@ -123,13 +102,8 @@ export function sandwich(q: Quat, v: Vec3): Vec3;
 export function sandwich<O extends Vec3Out>(q: Quat, v: Vec3, out: O): O;
 export function sandwich(q: Quat, v: Vec3, out?: Vec3Out): Vec3 | Vec3Out {
   requireOut('sandwich', out, 3);
-  const r = sandwichIntoScratch('sandwich', q, v);
-  const x = r[1], y = r[2], z = r[3];
-  if (out === undefined) return [x, y, z];
-  out[0] = x;
-  out[1] = y;
-  out[2] = z;
-  return out;
+  const r = sandwichProduct('sandwich', q, v);
+  return result3(out, r[1], r[2], r[3]);
 }
 
 /** The whole quaternion Q (0 + v) Q*, scalar part included (it is 0 up to rounding: §3's "real part vanishes"). */
@@ -137,14 +111,8 @@ export function sandwichQuat(q: Quat, v: Vec3): Quat;
 export function sandwichQuat<O extends QuatOut>(q: Quat, v: Vec3, out: O): O;
 export function sandwichQuat(q: Quat, v: Vec3, out?: QuatOut): Quat | QuatOut {
   requireOut('sandwichQuat', out, 4);
-  const r = sandwichIntoScratch('sandwichQuat', q, v);
-  const r0 = r[0], r1 = r[1], r2 = r[2], r3 = r[3];
-  if (out === undefined) return [r0, r1, r2, r3];
-  out[0] = r0;
-  out[1] = r1;
-  out[2] = r2;
-  out[3] = r3;
-  return out;
+  const r = sandwichProduct('sandwichQuat', q, v);
+  return result4(out, r[0], r[1], r[2], r[3]);
 }
 
 /**
@@ -159,14 +127,12 @@ export function rotateVector(q: Quat, v: Vec3, out?: Vec3Out): Vec3 | Vec3Out {
   const tx = 2 * (qy * vz - qz * vy);
   const ty = 2 * (qz * vx - qx * vz);
   const tz = 2 * (qx * vy - qy * vx);
-  const x = vx + w * tx + (qy * tz - qz * ty);
-  const y = vy + w * ty + (qz * tx - qx * tz);
-  const z = vz + w * tz + (qx * ty - qy * tx);
-  if (out === undefined) return [x, y, z];
-  out[0] = x;
-  out[1] = y;
-  out[2] = z;
-  return out;
+  return result3(
+    out,
+    vx + w * tx + (qy * tz - qz * ty),
+    vy + w * ty + (qz * tx - qx * tz),
+    vz + w * tz + (qx * ty - qy * tx),
+  );
 }
 
 /**
@@ -177,8 +143,9 @@ export function toMatrix3(q: Quat): Mat3;
 export function toMatrix3<O extends Mat3Out>(q: Quat, out: O): O;
 export function toMatrix3(q: Quat, out?: Mat3Out): Mat3 | Mat3Out {
   const w = q[0], x = q[1], y = q[2], z = q[3];
-  const s = w + x + y + z;
-  if (s - s !== 0) invalid('toMatrix3', 'q', q, 4);
+  // One test of the sum (not of each component: this is a hot path) catches a NaN or infinite component, and
+  // components so large that their sum overflows, a quaternion far from the unit ones this function expects.
+  if (!Number.isFinite(w + x + y + z)) invalid('toMatrix3', 'q', q, 4);
   const x2 = x + x, y2 = y + y, z2 = z + z;
   const xx = x * x2, xy = x * y2, xz = x * z2;
   const yy = y * y2, yz = y * z2, zz = z * z2;
@@ -259,13 +226,7 @@ export function fromMatrix3(m: Mat3, out?: QuatOut): Quat | QuatOut {
   }
   let f = 1 / Math.sqrt(w * w + x * x + y * y + z * z);
   if (w < 0) f = -f;
-  const r0 = w * f + 0, r1 = x * f + 0, r2 = y * f + 0, r3 = z * f + 0;
-  if (out === undefined) return [r0, r1, r2, r3];
-  out[0] = r0;
-  out[1] = r1;
-  out[2] = r2;
-  out[3] = r3;
-  return out;
+  return result4(out, w * f + 0, x * f + 0, y * f + 0, z * f + 0);
 }
 
 /**
@@ -275,10 +236,9 @@ export function fromMatrix3(m: Mat3, out?: QuatOut): Quat | QuatOut {
 export function axisAngleMatrix(axis: Vec3, angle: number): Mat3;
 export function axisAngleMatrix<O extends Mat3Out>(axis: Vec3, angle: number, out: O): O;
 export function axisAngleMatrix(axis: Vec3, angle: number, out?: Mat3Out): Mat3 | Mat3Out {
-  toUnitAxis('axisAngleMatrix', axis);
+  const [ux, uy, uz] = toUnitAxis('axisAngleMatrix', axis);
   requireFinite('axisAngleMatrix', 'angle', angle);
   requireOut('axisAngleMatrix', out, 9);
-  const ux = unitAxis[0], uy = unitAxis[1], uz = unitAxis[2];
   const c = Math.cos(angle), s = Math.sin(angle), t = 1 - c;
   const o = out ?? new Array<number>(9);
   o[0] = c + t * ux * ux; o[1] = t * ux * uy - s * uz; o[2] = t * ux * uz + s * uy;
@@ -292,13 +252,6 @@ export function axisAngleMatrix4(axis: Vec3, angle: number): Mat4;
 export function axisAngleMatrix4<O extends Mat4Out>(axis: Vec3, angle: number, out: O): O;
 export function axisAngleMatrix4(axis: Vec3, angle: number, out?: Mat4Out): Mat4 | Mat4Out {
   requireOut('axisAngleMatrix4', out, 16);
-  const m = axisAngleMatrix(axis, angle, sM);
-  const o = out ?? new Array<number>(16);
-  o[0] = m[0]; o[1] = m[1]; o[2] = m[2]; o[3] = 0;
-  o[4] = m[3]; o[5] = m[4]; o[6] = m[5]; o[7] = 0;
-  o[8] = m[6]; o[9] = m[7]; o[10] = m[8]; o[11] = 0;
-  o[12] = 0; o[13] = 0; o[14] = 0; o[15] = 1;
-  return o;
+  const m = axisAngleMatrix(axis, angle);
+  return out === undefined ? mat3ToMat4(m) : mat3ToMat4(m, out);
 }
-
-const sM: MutableMat3 = [0, 0, 0, 0, 0, 0, 0, 0, 0];

@@ -1,6 +1,7 @@
 // Responsibility: Hamilton's failed triplet algebra z = z0 + z1 i + z2 j (paper §2, Table 1) and its modulus.
 
 import { fmt, requireArray, requireOut } from './errors.ts';
+import { result3 } from './result.ts';
 import type { Triplet, TripletOut } from './types.ts';
 
 /** The two choices Hamilton tried for the mixed product: ij = ji = +1 or ij = ji = −1. */
@@ -22,20 +23,23 @@ export function tripletMultiply(a: Triplet, b: Triplet, ij: TripletIJ, out?: Tri
   requireOut('tripletMultiply', out, 3);
   const a0 = a[0], a1 = a[1], a2 = a[2];
   const b0 = b[0], b1 = b[1], b2 = b[2];
-  const r0 = a0 * b0 - a1 * b1 - a2 * b2 + ij * (a1 * b2 + a2 * b1);
-  const r1 = a0 * b1 + a1 * b0;
-  const r2 = a0 * b2 + a2 * b0;
-  if (out === undefined) return [r0, r1, r2];
-  out[0] = r0;
-  out[1] = r1;
-  out[2] = r2;
-  return out;
+  return result3(
+    out,
+    a0 * b0 - a1 * b1 - a2 * b2 + ij * (a1 * b2 + a2 * b1),
+    a0 * b1 + a1 * b0,
+    a0 * b2 + a2 * b0,
+  );
+}
+
+/** z0² + z1² + z2², with z checked in the name of `fn`. */
+function squaredModulus(fn: string, z: Triplet): number {
+  requireArray(fn, 'z', z, 3);
+  return z[0] * z[0] + z[1] * z[1] + z[2] * z[2];
 }
 
 /** SQUARED modulus |z|² = z0² + z1² + z2² of a triplet (what Table 1 calls "length": 3034, 714). */
 export function tripletModulusSquared(z: Triplet): number {
-  requireArray('tripletModulusSquared', 'z', z, 3);
-  return z[0] * z[0] + z[1] * z[1] + z[2] * z[2];
+  return squaredModulus('tripletModulusSquared', z);
 }
 
 /**
@@ -43,8 +47,7 @@ export function tripletModulusSquared(z: Triplet): number {
  * "law of modulus" (|z1|²|z2|² = 3034 vs |z1 z2|² = 714). For the unsquared |z| use tripletAbs.
  */
 export function tripletModulus(z: Triplet): number {
-  requireArray('tripletModulus', 'z', z, 3);
-  return z[0] * z[0] + z[1] * z[1] + z[2] * z[2];
+  return squaredModulus('tripletModulus', z);
 }
 
 /** Unsquared modulus |z| = √(z0² + z1² + z2²). */

@@ -1,8 +1,8 @@
-// Responsibility: every function that takes `out` fills and returns it, and stays correct when `out` aliases an input.
+// Responsibility: convention 9 across the module: every function that takes `out` fills and returns it, and stays
+// correct when `out` aliases an input (toAxisAngle's object out and rotateVectors' dst are in their modules' tests).
 
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import * as M from '../../../src/math/index.ts';
 import { cases } from './cases.ts';
 import type { AnyFn } from './cases.ts';
 import { expectClose } from './helpers.ts';
@@ -41,20 +41,4 @@ describe.each(cases)('$name', ({ fn, args, outLen, alias }) => {
       );
     });
   }
-});
-
-describe('toAxisAngle', () => {
-  it('fills an { axis, angle } out object', () => {
-    const out = { axis: new Float64Array(3), angle: 0 };
-    expect(M.toAxisAngle(M.fromAxisAngle([0, 0, 2], 1), out)).toBe(out);
-    expectClose([...out.axis, out.angle], [0, 0, 1, 1], 1e-15, 'axis and angle');
-  });
-});
-
-describe('rotateVectors', () => {
-  it('accepts dst === src', () => {
-    const buf = Float64Array.of(1, 2, 3);
-    expect(M.rotateVectors(M.IDENTITY, buf, buf)).toBe(buf);
-    expect(Array.from(buf)).toEqual([1, 2, 3]);
-  });
 });

@@ -1,10 +1,10 @@
-// Responsibility: tests of the batch rotation of packed xyz buffers (rotateVectors, rotateVectorsMatrix).
+// Responsibility: tests of batch.ts, the rotation of packed xyz buffers (rotateVectors, rotateVectorsMatrix), and bad input.
 
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { rotateVector, rotateVectors, rotateVectorsMatrix, toMatrix3 } from '../../../src/math/index.ts';
+import { IDENTITY, rotateVector, rotateVectors, rotateVectorsMatrix, toMatrix3 } from '../../../src/math/index.ts';
 import type { Vec3 } from '../../../src/math/index.ts';
-import { expectClose, real, unitQuatArb } from './helpers.ts';
+import { bad, expectClose, real, throwsWith, unitQuatArb } from './helpers.ts';
 
 const bufferArb = fc.array(real(-100, 100), { minLength: 0, maxLength: 60 }).map((a) => a.slice(0, a.length - (a.length % 3)));
 
@@ -24,6 +24,11 @@ describe('rotateVectors', () => {
         }),
         { numRuns: 500 },
       );
+    });
+    it('accepts dst === src', () => {
+      const buf = Float64Array.of(1, 2, 3);
+      expect(rotateVectors(IDENTITY, buf, buf)).toBe(buf);
+      expect(Array.from(buf)).toEqual([1, 2, 3]);
     });
     it('works in place (dst = src)', () => {
       fc.assert(
@@ -76,5 +81,14 @@ describe('rotateVectorsMatrix', () => {
       }),
       { numRuns: 300 },
     );
+  });
+});
+
+describe('bad input to rotateVectors', () => {
+  it('rejects bad buffers', () => {
+    throwsWith(() => rotateVectors([1, 0, 0, 0], new Float32Array(4)), RangeError, 'rotateVectors: src length must be a multiple of 3 (packed xyz), got 4');
+    throwsWith(() => rotateVectors([1, 0, 0, 0], new Float32Array(3), new Float32Array(6)), RangeError, 'rotateVectors: dst length must equal src length 3, got 6');
+    throwsWith(() => rotateVectors([1, 0, 0, 0], bad([1, 2, 3])), TypeError, 'rotateVectors: src must be a Float32Array or Float64Array of packed xyz, got [1,2,3]');
+    throwsWith(() => rotateVectors([1, 0, Number.NaN, 0], new Float32Array(3)), RangeError, 'rotateVectors: q must have finite components, got [1,0,NaN,0]');
   });
 });

@@ -1,4 +1,5 @@
-// Responsibility: the table of every math function that takes `out`, with random-argument generators, shared by the aliasing and bad-input tests.
+// Responsibility: the table of every math function that takes `out`, with random-argument generators, shared by
+// aliasing.test.ts (out filled, out aliasing an input) and errors.test.ts (never a silent NaN).
 
 import fc from 'fast-check';
 import * as M from '../../../src/math/index.ts';

@@ -1,10 +1,11 @@
-// Responsibility: tests of fromEuler / toEuler / gimbalLock for the six Tait–Bryan orders, including at and near gimbal lock.
+// Responsibility: tests of euler.ts: fromEuler / toEuler / gimbalLock for the six Tait–Bryan orders, including at and
+// near gimbal lock, and bad input.
 
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { EULER_ORDERS, fromAxisAngle, fromEuler, gimbalLock, multiply, toEuler } from '../../../src/math/index.ts';
 import type { EulerOrder, Vec3 } from '../../../src/math/index.ts';
-import { expectAnglesClose, expectNear, expectSameRotation, real, unitQuatArb } from './helpers.ts';
+import { bad, expectAnglesClose, expectNear, expectSameRotation, real, throwsWith, unitQuatArb } from './helpers.ts';
 
 const orderArb = fc.constantFrom<EulerOrder>(...EULER_ORDERS);
 const lim = Math.PI - 1e-9;
@@ -139,5 +140,19 @@ describe('gimbalLock', () => {
     const q = fromEuler([0, Math.PI / 2, 0], 'XYZ');
     expect(gimbalLock(q, 'XYZ').locked).toBe(true);
     expect(gimbalLock(q, 'YXZ').locked).toBe(false);
+  });
+});
+
+describe('bad input to fromEuler, toEuler, gimbalLock', () => {
+  it('reject an unknown order, naming it', () => {
+    throwsWith(() => fromEuler([0, 0, 0], bad('xyz')), RangeError, 'fromEuler: order must be one of XYZ, XZY, YXZ, YZX, ZXY, ZYX, got "xyz"');
+    throwsWith(() => toEuler([1, 0, 0, 0], bad('XYX')), RangeError, 'toEuler: order must be one of XYZ, XZY, YXZ, YZX, ZXY, ZYX, got "XYX"');
+    throwsWith(() => gimbalLock([1, 0, 0, 0], bad(42)), TypeError, 'gimbalLock: order must be one of XYZ, XZY, YXZ, YZX, ZXY, ZYX, got 42 (number)');
+    throwsWith(() => fromEuler([0, 0, 0], bad('toString')), RangeError, 'got "toString"');
+  });
+  it('reject non-finite angles and the zero quaternion', () => {
+    throwsWith(() => fromEuler([0, Number.NaN, 0], 'XYZ'), RangeError, 'fromEuler: angles must have finite components, got [0,NaN,0]');
+    throwsWith(() => toEuler([0, 0, 0, 0], 'XYZ'), RangeError, 'toEuler: q must be a non-zero quaternion, got [0,0,0,0]');
+    throwsWith(() => gimbalLock([1, 0, 0, 0], 'XYZ', -1), RangeError, 'gimbalLock: tol must be in [0, 1], got -1');
   });
 });

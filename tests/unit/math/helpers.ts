@@ -1,6 +1,7 @@
 // Responsibility: shared fast-check arbitraries and assertion helpers (with readable failure messages) for the math tests.
 
 import fc from 'fast-check';
+import { expect } from 'vitest';
 import type { Quat, Vec3 } from '../../../src/math/index.ts';
 
 /** A finite double in [min, max] (no NaN, no infinities). */
@@ -105,3 +106,12 @@ export function quatArcAngle(a: Quat, b: Quat): number {
 export const hypot3 = (v: ArrayLike<number>): number => Math.hypot(v[0] as number, v[1] as number, v[2] as number);
 export const hypot4 = (q: ArrayLike<number>): number =>
   Math.hypot(q[0] as number, q[1] as number, q[2] as number, q[3] as number);
+
+/** Casts a deliberately wrong argument to the type a function expects, for the bad-input tests. */
+export const bad = <T>(x: unknown): T => x as T;
+
+/** Asserts that f throws an error of this kind whose message contains `message` (or matches it). */
+export function throwsWith(f: () => unknown, kind: typeof RangeError | typeof TypeError, message: string | RegExp): void {
+  expect(f).toThrow(kind);
+  expect(f).toThrow(message);
+}

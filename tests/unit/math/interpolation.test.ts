@@ -1,10 +1,13 @@
-// Responsibility: tests of slerp and nlerp (endpoints, shorter arc, constant angular speed, stability at tiny angles).
+// Responsibility: tests of interpolation.ts: slerp and nlerp (endpoints, shorter arc, constant angular speed, stability
+// at tiny angles, bad input).
 
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { dot, fromAxisAngle, negate, nlerp, slerp } from '../../../src/math/index.ts';
 import type { Quat } from '../../../src/math/index.ts';
-import { expectClose, expectNear, expectSameRotation, hypot4, quatArcAngle, real, unitQuatArb, unitVec3Arb } from './helpers.ts';
+import {
+  expectClose, expectNear, expectSameRotation, hypot4, quatArcAngle, real, throwsWith, unitQuatArb, unitVec3Arb,
+} from './helpers.ts';
 
 /** b on the same hemisphere as a (the endpoint slerp actually reaches). */
 const near = (a: Quat, b: Quat): Quat => (dot(a, b) < 0 ? negate(b) : b);
@@ -112,5 +115,18 @@ describe('nlerp', () => {
       }),
       { numRuns: 1000 },
     );
+  });
+});
+
+describe('bad input to slerp and nlerp', () => {
+  it('name a non-finite t or quaternion', () => {
+    throwsWith(() => slerp([1, 0, 0, 0], [0, 1, 0, 0], Number.NaN), RangeError, 'slerp: t must be a finite number, got NaN');
+    throwsWith(() => slerp([1, 0, 0, Number.NaN], [0, 1, 0, 0], 0.5), RangeError, 'slerp: a must have finite components, got [1,0,0,NaN]');
+    throwsWith(() => nlerp([1, 0, 0, 0], [Infinity, 1, 0, 0], 0.5), RangeError, 'nlerp: b must have finite components, got [Infinity,1,0,0]');
+  });
+  it('reject zero quaternions instead of returning NaN', () => {
+    throwsWith(() => slerp([0, 0, 0, 0], [1, 0, 0, 0], 0.5), RangeError, 'slerp: a must be a unit quaternion (N² = 0), got [0,0,0,0]; normalize it first');
+    throwsWith(() => slerp([1, 0, 0, 0], [2, 0, 0, 0], 0.5), RangeError, 'slerp: b must be a unit quaternion (N² = 4), got [2,0,0,0]');
+    throwsWith(() => nlerp([0, 0, 0, 0], [0, 0, 0, 0], 0.5), RangeError, 'nlerp: the blend (1 − t)a + tb is zero for a = [0,0,0,0]');
   });
 });

@@ -1,4 +1,5 @@
-// Responsibility: tests of quaternions as rotation operators (paper §3–§5): the §4 example, eq. 1, eq. 10–11, matrices, axis–angle.
+// Responsibility: tests of rotation.ts, quaternions as rotation operators (paper §3–§5): the §4 example, eq. 1,
+// eq. 10–11, matrices, axis–angle, and bad input.
 
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
@@ -7,10 +8,10 @@ import {
   identity3, length3, mat3ToMat4, multiply, multiplyMat3, multiplyMat3Vec3, negate, normSquared, rotateVector,
   sameRotation, sandwich, sandwichMatrix3, sandwichQuat, scale, scale3, toAxisAngle, toMatrix3, transpose3,
 } from '../../../src/math/index.ts';
-import type { Mat3, Vec3 } from '../../../src/math/index.ts';
+import type { Mat3, Quat, Vec3 } from '../../../src/math/index.ts';
 import {
-  angleArb, expectClose, expectNear, expectSameRotation, hypot3, nonZeroQuatArb, nonZeroVec3Arb, real, unitQuatArb,
-  unitVec3Arb, vec3Arb,
+  angleArb, bad, expectClose, expectNear, expectSameRotation, hypot3, nonZeroQuatArb, nonZeroVec3Arb, real, throwsWith,
+  unitQuatArb, unitVec3Arb, vec3Arb,
 } from './helpers.ts';
 
 const S = Math.SQRT1_2;
@@ -284,6 +285,11 @@ describe('toAxisAngle', () => {
     expectNear(r.angle, 1, 1e-15, 'angle');
     expectClose(r.axis, [0, 1, 0], 1e-15, 'axis');
   });
+  it('fills an { axis, angle } out object', () => {
+    const out = { axis: new Float64Array(3), angle: 0 };
+    expect(toAxisAngle(fromAxisAngle([0, 0, 2], 1), out)).toBe(out);
+    expectClose([...out.axis, out.angle], [0, 0, 1, 1], 1e-15, 'axis and angle');
+  });
 });
 
 describe('sameRotation of composed rotations', () => {
@@ -294,5 +300,63 @@ describe('sameRotation of composed rotations', () => {
       }),
       { numRuns: 1000 },
     );
+  });
+});
+
+describe('bad input', () => {
+  describe('fromAxisAngle', () => {
+    it('rejects a zero axis', () => {
+      throwsWith(() => fromAxisAngle([0, 0, 0], 1), RangeError, 'fromAxisAngle: axis must be a non-zero finite vector, got [0,0,0]');
+    });
+    it('rejects a non-finite axis', () => {
+      throwsWith(() => fromAxisAngle([Number.NaN, 0, 1], 1), RangeError, 'fromAxisAngle: axis must be a non-zero finite vector, got [NaN,0,1]');
+      throwsWith(() => fromAxisAngle([Infinity, 0, 0], 1), RangeError, 'got [Infinity,0,0]');
+    });
+    it('rejects a non-finite angle and a wrong-length axis', () => {
+      throwsWith(() => fromAxisAngle([0, 0, 1], Number.NaN), RangeError, 'fromAxisAngle: angle must be a finite number, got NaN');
+      throwsWith(() => fromAxisAngle(bad<Vec3>([0, 1]), 1), TypeError, 'fromAxisAngle: axis must be an array of 3 numbers, got [0,1]');
+    });
+  });
+
+  describe('axisAngleMatrix', () => {
+    it('rejects a zero axis', () => {
+      throwsWith(() => axisAngleMatrix([0, 0, 0], 1), RangeError, 'axisAngleMatrix: axis must be a non-zero finite vector, got [0,0,0]');
+      throwsWith(() => axisAngleMatrix4([0, 0, 0], 1), RangeError, 'axisAngleMatrix: axis must be a non-zero finite vector');
+    });
+  });
+
+  describe('rotateVector (an unvalidated hot path, see src/math/index.ts convention 10)', () => {
+    it('propagates NaN instead of throwing, by design', () => {
+      expect(rotateVector([1, 0, 0, 0], [0, Number.NaN, 0])[1]).toBeNaN();
+    });
+  });
+
+  describe('toMatrix3', () => {
+    it('names the non-finite argument', () => {
+      throwsWith(() => toMatrix3([1, Number.NaN, 0, 0]), RangeError, 'toMatrix3: q must have finite components, got [1,NaN,0,0]');
+    });
+  });
+
+  describe('sandwich', () => {
+    it('names the non-finite argument', () => {
+      throwsWith(() => sandwich([1, 0, 0, 0], [0, 0, Number.NaN]), RangeError, 'sandwich: v must have finite components, got [0,0,NaN]');
+      throwsWith(() => sandwich(bad<Quat>(null), [0, 0, 1]), TypeError, 'sandwich: q must be an array of 4 numbers, got null');
+    });
+  });
+
+  describe('fromMatrix3', () => {
+    it('rejects non-finite entries', () => {
+      throwsWith(() => fromMatrix3([1, 0, 0, 0, 1, 0, 0, 0, Number.NaN]), RangeError, 'fromMatrix3: m must have finite components, got [1,0,0,0,1,0,0,0,NaN]');
+    });
+    it('rejects a scaled matrix and a reflection', () => {
+      throwsWith(() => fromMatrix3([2, 0, 0, 0, 2, 0, 0, 0, 2]), RangeError, 'fromMatrix3: m must be a rotation matrix (orthonormal, det +1');
+      throwsWith(() => fromMatrix3([1, 0, 0, 0, 1, 0, 0, 0, -1]), RangeError, /got \[1,0,0,0,1,0,0,0,-1\] .*det -1/);
+    });
+  });
+
+  describe('toAxisAngle', () => {
+    it('rejects the zero quaternion', () => {
+      throwsWith(() => toAxisAngle([0, 0, 0, 0]), RangeError, 'toAxisAngle: q must be a non-zero quaternion, got [0,0,0,0]');
+    });
   });
 });

@@ -1,10 +1,10 @@
-// Responsibility: tests of Hamilton's failed triplets (paper §2, Table 1, ERRATA item 2).
+// Responsibility: tests of triplet.ts, Hamilton's failed triplets (paper §2, Table 1, ERRATA item 2), and bad input.
 
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { tripletAbs, tripletModulus, tripletModulusSquared, tripletMultiply } from '../../../src/math/index.ts';
 import type { Triplet, TripletIJ } from '../../../src/math/index.ts';
-import { expectClose, real } from './helpers.ts';
+import { bad, expectClose, real, throwsWith } from './helpers.ts';
 
 const z1: Triplet = [1, 2, 6];
 const z2: Triplet = [-4, 3, 7];
@@ -86,5 +86,13 @@ describe('tripletModulus, tripletModulusSquared, tripletAbs', () => {
     expect(tripletModulus([1, 2, 2])).toBe(9);
     expect(tripletModulusSquared([1, 2, 2])).toBe(9);
     expect(tripletAbs([1, 2, 2])).toBe(3);
+  });
+});
+
+describe('bad input to tripletMultiply', () => {
+  it('rejects ij other than ±1', () => {
+    throwsWith(() => tripletMultiply([1, 0, 0], [1, 0, 0], bad(2)), RangeError, 'tripletMultiply: ij must be 1 or -1 (the value of ij = ji), got 2');
+    throwsWith(() => tripletMultiply([1, 0, 0], [1, 0, 0], bad('1')), TypeError, 'got "1"');
+    throwsWith(() => tripletMultiply([1, Number.NaN, 0], [1, 0, 0], 1), RangeError, 'tripletMultiply: a must have finite components, got [1,NaN,0]');
   });
 });

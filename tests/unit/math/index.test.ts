@@ -1,4 +1,5 @@
-// Responsibility: proves each convention pinned in the header of src/math/index.ts, one describe per convention.
+// Responsibility: tests of index.ts, the module's entry point: proves each convention pinned in its header, one
+// describe per convention.
 
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
@@ -132,8 +133,8 @@ describe('convention 6: Euler orders are intrinsic, q = qA(a) qB(b) qC(c)', () =
     expect(toEuler(fromEuler([0.3, Math.PI / 2, 0.2], 'XYZ'), 'XYZ')[2]).toBe(0);
   });
   it('gimbalLock returns { locked, closeness = |sin b| }', () => {
-    expect(gimbalLock(fromEuler([0.1, 0.5, 0.2], 'ZYX'), 'ZYX')).toEqual({ locked: false, closeness: expect.closeTo(Math.sin(0.5), 15) });
-    expect(gimbalLock(fromEuler([0.1, -Math.PI / 2, 0.2], 'ZYX'), 'ZYX')).toEqual({ locked: true, closeness: expect.closeTo(1, 15) });
+    expect(gimbalLock(fromEuler([0.1, 0.5, 0.2], 'ZYX'), 'ZYX')).toEqual({ locked: false, closeness: expect.closeTo(Math.sin(0.5), 15) as unknown });
+    expect(gimbalLock(fromEuler([0.1, -Math.PI / 2, 0.2], 'ZYX'), 'ZYX')).toEqual({ locked: true, closeness: expect.closeTo(1, 15) as unknown });
   });
 });
 

@@ -1,13 +1,13 @@
-// Responsibility: tests of the 3-vector and matrix helpers (vec3.ts, mat3.ts).
+// Responsibility: tests of vec3.ts, the 3-vector helpers: arithmetic, products, lengths, angles, unit conversion, bad input.
 
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import {
-  add3, angle3, cross, degToRad, determinant3, dot3, equals3, identity3, length3, mat3ToMat4, maxAbsDiff, multiplyMat3,
-  multiplyMat3Vec3, negate3, normalize3, radToDeg, scale3, sub3, toMatrix3, transpose3, transpose4, vec3,
+  add3, angle3, cross, degToRad, dot3, equals3, length3, negate3, normalize3, radToDeg, scale3, sub3, vec3,
 } from '../../../src/math/index.ts';
-import type { Mat3, Mat4 } from '../../../src/math/index.ts';
-import { expectClose, expectNear, nonZeroVec3Arb, real, unitQuatArb, vec3Arb } from './helpers.ts';
+import type { Vec3 } from '../../../src/math/index.ts';
+import { unit3 } from '../../../src/math/vec3.ts';
+import { expectClose, expectNear, nonZeroVec3Arb, real, throwsWith, vec3Arb } from './helpers.ts';
 
 describe('vec3 arithmetic', () => {
   it('vec3, add3, sub3, scale3, negate3 work componentwise', () => {
@@ -57,34 +57,25 @@ describe('vec3 arithmetic', () => {
   });
 });
 
-describe('mat3 helpers (row-major)', () => {
-  const A: Mat3 = [1, 2, 3, 4, 5, 6, 7, 8, 10];
-  it('multiplyMat3Vec3 multiplies rows by the column vector', () => {
-    expect(multiplyMat3Vec3(A, [1, 0, 0])).toEqual([1, 4, 7]);
-    expect(multiplyMat3Vec3(A, [1, 1, 1])).toEqual([6, 15, 25]);
+describe('bad input', () => {
+  it('normalize3 of zero', () => {
+    throwsWith(() => normalize3([0, 0, 0]), RangeError, 'normalize3: v must be a non-zero finite vector, got [0,0,0]');
   });
-  it('multiplyMat3 is the matrix product, and (AB)v = A(Bv)', () => {
-    expect(multiplyMat3(identity3(), A)).toEqual([...A]);
-    fc.assert(
-      fc.property(unitQuatArb(), unitQuatArb(), vec3Arb(), (p, q, v) => {
-        const a = toMatrix3(p), b = toMatrix3(q);
-        expectClose(multiplyMat3Vec3(multiplyMat3(a, b), v), multiplyMat3Vec3(a, multiplyMat3Vec3(b, v)), 1e-13, '(AB)v');
-      }),
-      { numRuns: 500 },
-    );
+  it('small helpers reject non-finite input', () => {
+    throwsWith(() => degToRad(Number.NaN), RangeError, 'degToRad: deg must be a finite number, got NaN');
+    throwsWith(() => cross([1, 0, 0], [0, Number.NaN, 0]), RangeError, 'cross: b must have finite components, got [0,NaN,0]');
   });
-  it('transpose3, determinant3, mat3ToMat4, transpose4', () => {
-    expect(transpose3(A)).toEqual([1, 4, 7, 2, 5, 8, 3, 6, 10]);
-    expect(determinant3(A)).toBe(-3);
-    const m4 = mat3ToMat4(A);
-    expect(m4).toEqual([1, 2, 3, 0, 4, 5, 6, 0, 7, 8, 10, 0, 0, 0, 0, 1]);
-    const t4 = transpose4(m4);
-    expect(t4).toEqual([1, 4, 7, 0, 2, 5, 8, 0, 3, 6, 10, 0, 0, 0, 0, 1]);
-    expect(transpose4(t4 as Mat4)).toEqual(m4);
-  });
-  it('maxAbsDiff finds the largest difference and propagates NaN', () => {
-    expect(maxAbsDiff([1, 2, 3], [1, 2.5, 2])).toBe(1);
-    expect(maxAbsDiff(new Float32Array([1, 2]), [1, 2])).toBe(0);
-    expect(maxAbsDiff([Number.NaN, 0], [0, 0])).toBeNaN();
+});
+
+describe('unit3 (the unit vector behind normalize3 and the rotation axes)', () => {
+  it('is undefined for a zero or non-finite vector, and exact for tiny and huge ones', () => {
+    expect(unit3(0, 0, 0)).toBeUndefined();
+    expect(unit3(Number.NaN, 0, 1)).toBeUndefined();
+    expect(unit3(0, Infinity, 0)).toBeUndefined();
+    expectClose(unit3(0, 3e-320, 4e-320) as Vec3, [0, 0.6, 0.8], 1e-15, 'tiny');
+    expectClose(unit3(0, 3e300, 4e300) as Vec3, [0, 0.6, 0.8], 1e-15, 'huge');
+    const out = new Float64Array(3);
+    expect(unit3(0, 0, 2, out)).toBe(out);
+    expect(Array.from(out)).toEqual([0, 0, 1]);
   });
 });

@@ -1,4 +1,5 @@
-// Responsibility: tests of the quaternion algebra of the paper's §2 (eq. 3–8 and §2.2), worked examples and properties.
+// Responsibility: tests of quat.ts, the quaternion algebra of the paper's §2 (eq. 3–8 and §2.2): worked examples,
+// properties, and bad input.
 
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
@@ -7,7 +8,9 @@ import {
   normSquared, normalize, pure, quat, sameRotation, scalarPart, scale, sub, vectorPart,
 } from '../../../src/math/index.ts';
 import type { Quat } from '../../../src/math/index.ts';
-import { expectClose, expectNear, hypot4, nonZeroQuatArb, quatArb, real, unitQuatArb, vec3Arb } from './helpers.ts';
+import {
+  bad, expectClose, expectNear, hypot4, nonZeroQuatArb, quatArb, real, throwsWith, unitQuatArb, vec3Arb,
+} from './helpers.ts';
 
 const ONE: Quat = IDENTITY;
 const I = UNIT_I, J = UNIT_J, K = UNIT_K;
@@ -255,6 +258,67 @@ describe('equals and sameRotation', () => {
       }),
       { numRuns: 500 },
     );
+  });
+});
+
+describe('bad input', () => {
+  describe('quat', () => {
+    it('rejects a non-finite component, naming it', () => {
+      throwsWith(() => quat(1, Number.NaN, 0, 0), RangeError, 'quat: q1 must be a finite number, got NaN');
+      throwsWith(() => quat(1, 0, 0, Infinity), RangeError, 'quat: q3 must be a finite number, got Infinity');
+    });
+    it('rejects a non-number with TypeError', () => {
+      throwsWith(() => quat(bad('1'), 0, 0, 0), TypeError, 'quat: q0 must be a finite number, got "1" (string)');
+    });
+  });
+
+  describe('inverse', () => {
+    it('of the zero quaternion', () => {
+      throwsWith(() => inverse([0, 0, 0, 0]), RangeError, 'inverse: q must be a non-zero quaternion, got [0,0,0,0]');
+    });
+    it('of a non-finite quaternion', () => {
+      throwsWith(() => inverse([1, Number.NaN, 0, 0]), RangeError, 'inverse: q must have finite components, got [1,NaN,0,0]');
+    });
+  });
+
+  describe('normalize', () => {
+    it('of zero and of non-finite quaternions', () => {
+      throwsWith(() => normalize([0, 0, 0, 0]), RangeError, 'normalize: q must be a non-zero quaternion, got [0,0,0,0]');
+      throwsWith(() => normalize([Infinity, 0, 0, 0]), RangeError, 'normalize: q must have finite components, got [Infinity,0,0,0]');
+    });
+  });
+
+  describe('multiply (an unvalidated hot path, see src/math/index.ts convention 10)', () => {
+    it('propagates NaN instead of throwing, by design', () => {
+      expect(multiply([Number.NaN, 0, 0, 0], [1, 0, 0, 0])[0]).toBeNaN();
+    });
+    it('gets only validated values from the constructors', () => {
+      throwsWith(() => multiply(quat(1, 0, 0, 0), quat(Number.NaN, 0, 0, 0)), RangeError, 'quat: q0 must be a finite number, got NaN');
+    });
+  });
+
+  describe('the validating cheap functions', () => {
+    it('name the non-finite argument', () => {
+      throwsWith(() => add([Number.NaN, 0, 0, 0], [1, 0, 0, 0]), RangeError, 'add: p must have finite components, got [NaN,0,0,0]');
+      throwsWith(() => conjugate([1, 0, -Infinity, 0]), RangeError, 'conjugate: q must have finite components, got [1,0,-Infinity,0]');
+    });
+    it('reject a non-array with TypeError', () => {
+      throwsWith(() => add([1, 0, 0, 0], bad<Quat>('abcd')), TypeError, 'add: q must be an array of 4 numbers, got "abcd"');
+      throwsWith(() => sub([1, 0, 0, 0], bad<Quat>([1, 2, 3])), TypeError, 'sub: q must be an array of 4 numbers, got [1,2,3]');
+    });
+    it('report an overflow of finite inputs', () => {
+      throwsWith(() => scale([1e200, 0, 0, 0], 1e200), RangeError, 'scale: result is not finite (overflow) for q = [1e+200,0,0,0], s = 1e+200');
+    });
+    it('do not mistake a large finite sum for an overflow', () => {
+      expect(add([1e308, 1e308, 1e308, 1e308], [0, 0, 0, 0])).toEqual([1e308, 1e308, 1e308, 1e308]);
+    });
+  });
+
+  describe('small helpers', () => {
+    it('reject non-finite input', () => {
+      throwsWith(() => equals([1, 0, 0, 0], [1, 0, 0, 0], -1), RangeError, 'equals: tol must be a non-negative number, got -1');
+      throwsWith(() => dot([1, 0, 0, 0], [Number.NaN, 0, 0, 0]), RangeError, 'dot: q must have finite components');
+    });
   });
 });
 

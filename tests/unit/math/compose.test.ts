@@ -1,5 +1,5 @@
-// Numerical drift: a small rotation composed a million times stays a unit quaternion, and still
-// describes the right rotation.
+// Responsibility: tests of compose.ts against numerical drift: a small rotation composed a million times stays a
+// unit quaternion, and still describes the right rotation.
 import { describe, expect, it } from 'vitest';
 import { Quaternion, Vector3 } from 'three';
 import { composeNormalized, fromAxisAngle, multiply, norm, type Quat } from '../../../src/math/index.ts';
