@@ -35,6 +35,11 @@ export default tseslint.config(
       ],
     },
   },
+  {
+    // Small named functions: a factory that grows past this is split into parts with names (issue 17).
+    files: ['src/**/*.ts'],
+    rules: { 'max-lines-per-function': ['error', { max: 120, skipBlankLines: true, skipComments: true }] },
+  },
   // The layers import downwards only (docs/architecture.md): pages → ui → demos → stage, params → math;
   // dom and tex sit under ui and the demos' panels and import no layer of the site.
   {
