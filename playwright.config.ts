@@ -27,7 +27,9 @@ export default defineConfig({
       executablePath: chromium?.path,
       args: CHROMIUM_FLAGS,
     },
-    trace: 'off',
+    // A failed test keeps a trace (actions, console, network) to read; DOM snapshots and screenshots of the 1.5 MB
+    // article made the whole run a third slower (docs/performance.md), this costs about 4%.
+    trace: { mode: 'retain-on-failure', snapshots: false, screenshots: false, sources: true },
     screenshot: 'off',
   },
   // The built site three ways, each served by `vite preview` (vite.config.ts: gzip, nosniff, a 404 for a
