@@ -15,7 +15,10 @@ type Part = HTMLElement | null | undefined;
 
 export function layOut(container: HTMLElement, demo: AnyDemo, page: Page, side: readonly Part[], below: Part): DemoLayout {
   const viewBox = h('div', { class: 'demo-view' });
-  const body = h('div', { class: 'demo-body' }, viewBox, h('div', { class: 'demo-side' }, ...side), below && h('div', { class: 'demo-below' }, below));
+  // The view and the side column have a box of their own, which ends where they end: the view sticks (on a wide
+  // screen) only within it, so it never slides over a panel placed below.
+  const main = h('div', { class: 'demo-main' }, viewBox, h('div', { class: 'demo-side' }, ...side));
+  const body = h('div', { class: 'demo-body' }, main, below && h('div', { class: 'demo-below' }, below));
   const classes = ['demo--mounted', `demo--${page}`, ...(demo.layout === 'wide' ? ['demo--wide'] : [])];
   container.classList.add(...classes);
   const heading = ownHeading(container, demo);

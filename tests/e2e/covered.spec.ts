@@ -1,0 +1,54 @@
+// Nothing is covered: on a laptop's screen the 3D view sticks beside its controls while the page scrolls, and it
+// must never slide over a control, a readout line or a panel of its own demo (or of another). At common laptop
+// sizes, the article is scrolled through every demo in steps of a third of the window, and at each step every
+// control and readout line on screen must be the top element at its own centre.
+import { expect, mountAll, test } from './fixtures/index.ts';
+
+const SIZES = [
+  { width: 1280, height: 800 },
+  { width: 1366, height: 768 },
+  { width: 1440, height: 900 },
+  { width: 1920, height: 1080 },
+];
+
+test('at four laptop sizes, scrolling through every demo, no control or readout line is ever covered', async ({ page }) => {
+  test.setTimeout(240_000);
+  await page.setViewportSize(SIZES[0]!);
+  await page.goto('index.html');
+  await mountAll(page);
+  for (const size of SIZES) {
+    await page.setViewportSize(size);
+    const covered = await page.evaluate(async () => {
+      const frame = (): Promise<void> => new Promise((r) => requestAnimationFrame(() => r()));
+      const TARGETS = 'input, select, textarea, button, summary, a.action, .readout';
+      const found = new Set<string>();
+      const describe = (el: Element, hit: Element): string => {
+        const demo = el.closest('figure.demo')?.getAttribute('data-demo');
+        const name = el.getAttribute('aria-label') ?? el.textContent?.trim().slice(0, 30) ?? '';
+        const by = hit.closest('figure.demo .demo-view') ? 'the 3D view' : `${hit.tagName.toLowerCase()}.${hit.className}`;
+        return `${demo}: ${el.tagName.toLowerCase()} “${name}” under ${by}`;
+      };
+      for (const figure of document.querySelectorAll<HTMLElement>('figure.demo')) {
+        const top = figure.getBoundingClientRect().top + scrollY;
+        const step = Math.round(innerHeight / 3);
+        for (let y = top - innerHeight / 2; y < top + figure.offsetHeight; y += step) {
+          scrollTo(0, y);
+          await frame();
+          for (const el of figure.querySelectorAll<HTMLElement>(TARGETS)) {
+            const r = el.getBoundingClientRect();
+            if (r.width < 2 || r.height < 2 || el.closest('[hidden], .visually-hidden')) continue;
+            const x = r.left + r.width / 2;
+            const yc = r.top + r.height / 2;
+            if (x < 0 || x >= innerWidth || yc < 0 || yc >= innerHeight) continue;
+            const hit = document.elementFromPoint(x, yc);
+            // Its own text, its label (a radio chip's), or a box it sits in that paints nothing over it.
+            if (!hit || el.contains(hit) || hit.contains(el) || hit.closest('label')?.contains(el)) continue;
+            found.add(describe(el, hit));
+          }
+        }
+      }
+      return [...found];
+    });
+    expect(covered, `covered at ${size.width}×${size.height}`).toEqual([]);
+  }
+});
