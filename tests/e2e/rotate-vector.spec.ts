@@ -166,6 +166,8 @@ test.describe('rotate-vector', () => {
     await expect(status).toHaveText('Step 6 of 6');
     await expect(next).toBeDisabled();
     await expect(steps.nth(5)).toBeVisible();
+    // Numbered as itself, not as the first of the list's visible items.
+    await expect(steps.nth(5)).toHaveJSProperty('value', 6);
     expect(await steps.nth(5).locator('annotation').first().textContent()).toBe(
       'Q\\,v\\,Q^{*} = \\tfrac{1}{2}\\,j + \\tfrac{1}{2}\\,k - \\tfrac{1}{2}\\,j + \\tfrac{1}{2}\\,k = k',
     );

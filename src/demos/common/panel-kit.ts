@@ -39,12 +39,15 @@ export interface StepItem {
   set(content: StepContent): void;
 }
 
-/** One step of a derivation: its sentence, its TeX lines and a note, kept in step with set(). */
-export function stepItem(): StepItem {
+/**
+ * Step `number` of a derivation: its sentence, its TeX lines and a note, kept in step with set(). The number is its
+ * own (the li's value): a stepper hides the other steps, and the list would number the one it shows “1.”.
+ */
+export function stepItem(number: number): StepItem {
   const text = h('p', { class: 'pk-step-text' });
   const lines = keyboardScrollable(h('div', { class: 'pk-step-lines' }));
   const note = h('p', { class: 'pk-step-note', hidden: true });
-  const element = h('li', { class: 'pk-step' }, text, lines, note);
+  const element = h('li', { class: 'pk-step', value: number }, text, lines, note);
   const slots: TexSlot[] = [];
   return {
     element,

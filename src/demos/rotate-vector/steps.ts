@@ -69,7 +69,7 @@ export function stepsFor(p: RotateVectorParams, o: RotateVectorOutputs): StepCon
       tex: [`${op} = ${paren(texQuatTerms(a))}\\,${paren(`0 + ${texVecTerms(v)}`)}\\,${paren(texQuatTerms(b))}`],
     },
     {
-      text: `First ${forward ? 'Q v' : 'Q* v'}: write ${forward ? 'Q' : 'Q*'} = a₀ + a⃗ and use the product rule (eq. 6), with the real part of v equal to 0:`,
+      text: `First ${forward ? 'Q v' : 'Q* v'}: write ${forward ? 'Q' : 'Q*'} as its real part a₀ plus its vector part a⃗, ${forward ? 'Q' : 'Q*'} = a₀ + a⃗, and use the product rule (eq. 6), with the real part of v equal to 0:`,
       tex: [
         `(a_0 + \\vec a)(0 + \\vec v) = a_0\\cdot 0 - \\vec a\\cdot\\vec v + 0\\,\\vec a + a_0\\vec v + \\vec a\\times\\vec v`,
         `= ${e(-dot3(aVec, v))} + ${paren(texVecTerms(scale3(v, a[0])))} + ${paren(texVecTerms(cross(aVec, v)))} = ${texQuatTerms(x)}`,
@@ -77,7 +77,7 @@ export function stepsFor(p: RotateVectorParams, o: RotateVectorOutputs): StepCon
       note: `Call this x₀ + x⃗: x₀ = ${wordsExact(x[0])} and x⃗ = (${xVec.map((c) => wordsExact(c)).join(', ')}).`,
     },
     {
-      text: `Then multiply by ${forward ? 'Q*' : 'Q'} = b₀ + b⃗ on the right, with the same rule:`,
+      text: `Then multiply by ${forward ? 'Q*' : 'Q'} = b₀ + b⃗ (its real part b₀, its vector part b⃗) on the right, with the same rule:`,
       tex: [
         `(x_0 + \\vec x)(b_0 + \\vec b) = x_0 b_0 - \\vec x\\cdot\\vec b + x_0\\vec b + b_0\\vec x + \\vec x\\times\\vec b`,
         `= ${e(x[0] * b[0])} - ${paren(e(dot3(xVec, bVec)))} + ${paren(texVecTerms(x0b))} + ${paren(texVecTerms(b0x))} + \\vec x\\times\\vec b`,
@@ -101,7 +101,7 @@ export function stepsFor(p: RotateVectorParams, o: RotateVectorOutputs): StepCon
 export function createStepsPanel(_tools: PanelTools<RotateVectorParams>): DemoPanel<RotateVectorParams, RotateVectorOutputs> {
   let current = 0;
   let showAll = false;
-  const items = Array.from({ length: 6 }, () => stepItem());
+  const items = Array.from({ length: 6 }, (_, i) => stepItem(i + 1));
   const list = h('ol', { class: 'pk-steps rv-steps' }, ...items.map((i) => i.element));
   const status = h('p', { class: 'rv-step-status', 'aria-live': 'polite' });
   const prev = h('button', { type: 'button', class: 'chip' }, 'Previous step');

@@ -181,7 +181,7 @@ export function createPanel(_tools: PanelTools<WhySandwichParams>): DemoPanel<Wh
     keyboardScrollable(h('p', { class: 'ws-result-line' }, name.element, ' ', realPart.element, ' ', rest.element)),
     verdict,
   );
-  const items = Array.from({ length: STEP_COUNT }, () => stepItem());
+  const items = Array.from({ length: STEP_COUNT }, (_, i) => stepItem(i + 1));
   const list = h('ol', { class: 'pk-steps ws-steps' }, ...items.map((i) => i.element));
   const element = h(
     'section',

@@ -62,6 +62,9 @@ describe("the step-through of §4's algebra", () => {
     // It said "(twice the angle θ in Q)": θ is the turn; the angle in Q is the paper's α.
     expect(steps[5]!.note).toBe("So w = k: v turned by 90° about u, counter-clockwise seen from the tip of u (the turn θ = 2α = 90°, twice the paper's angle α in Q).");
     expect(steps[0]!.tex[0]).toBe('Q = \\cos \\alpha + \\hat u \\sin \\alpha,\\qquad \\alpha = 45^\\circ,\\quad \\hat u = i');
+    // Step 3 names the parts it introduces before it uses them.
+    expect(steps[2]!.text).toContain('its real part a₀ plus its vector part a⃗, Q = a₀ + a⃗');
+    expect(steps[3]!.text).toContain('(its real part b₀, its vector part b⃗)');
   });
 
   it('Q* v Q takes the factors the other way round and ends at −k', () => {
