@@ -807,6 +807,23 @@ const CLAIMS: Record<string, Claim[]> = {
         ),
     },
     {
+      says: '(At −90°, where Locked: pitch −90° puts it, the sum \\psi + \\varphi takes its place.)',
+      check: () => {
+        fc.assert(
+          fc.property(angleArb, angleArb, (psi, phi) => {
+            const lhs = fromEulerDeg(psi, -90, phi);
+            const rhs = multiply(fromAxisAngle([0, 0, 1], R(psi + phi)), fromAxisAngle([0, 1, 0], R(-90)));
+            close(lhs, rhs, 1e-12);
+          }),
+        );
+        // The preset sets that pitch, and it is the slider's other end (90° is its right end).
+        const preset = gimbal.presets!.find((p) => p.label.startsWith('Locked: pitch −90°'))!;
+        expect(preset.params.pitch).toBe(-90);
+        const pitch = gimbal.params.find((s) => s.name === 'pitch')!;
+        expect(pitch).toMatchObject({ min: -90, max: 90 });
+      },
+    },
+    {
       says: 'Gimbal lock, the loss of one degree of freedom when the middle turn is ±90°, belongs to Euler angles',
       check: () =>
         fc.assert(
@@ -1047,7 +1064,7 @@ const NOT_COMPUTED: readonly { says: string; why: string }[] = [
   { says: 'The preset “The misprint at work” (120° about (1, −1, 1))', why: 'a preset’s parameters; what it shows is the claim after it' },
   { says: 'About z the point went round the full 360^\\circ.', why: 'what the paper reports seeing' },
   { says: 'to within one step of 1/255 on every pixel', why: 'the tolerance of the browser test that checks it (tests/e2e/color-rotation.spec.ts)' },
-  { says: 'Set the pitch to 90°, or press Locked: pitch −90°.', why: 'an instruction; the lock at ±90° is a claim above' },
+  { says: "Set the pitch to 90°, the slider's right end.", why: 'an instruction; the lock at ±90° is a claim above (the slider’s range is checked in the claim on −90°)' },
   { says: 'Near the lock, at pitch 80° say, a small turn about the lost direction needs large, fast swings of yaw and roll.', why: 'an example of the claim with numbers below' },
   { says: 'The buttons turn it by 10° about one of the fixed world axes', why: 'the demo’s step (TURN_STEP, checked in the claim on the jumps)' },
   { says: 'so this works the same in every orientation, also at pitch 90°', why: 'restates the claim q ← r q, which holds for every q' },
