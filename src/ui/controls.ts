@@ -195,6 +195,22 @@ function componentsControl(
     return { sf, element: h('div', { class: 'component-row' }, label, sf.row) };
   });
   const note = spec.kind === 'axis' || spec.kind === 'quaternion' ? h('p', { class: 'control-note' }) : null;
+  let axisBound = 1;
+  /**
+   * An axis's components are free (it is normalised where used), so its sliders span ±1 or, for a longer axis such
+   * as (2, 3, 6), the whole numbers that hold every component: a slider always shows the value it holds. The span
+   * grows at once; it shrinks only while none of these sliders has the focus, so it never moves under a drag.
+   */
+  function fitAxisRange(values: readonly number[]): void {
+    const need = Math.max(1, Math.ceil(Math.max(...values.map(Math.abs))));
+    const inUse = rows.some((r) => r.sf.range.matches(':focus'));
+    if (need === axisBound || (need < axisBound && inUse)) return;
+    axisBound = need;
+    for (const r of rows) {
+      r.sf.range.min = String(-need);
+      r.sf.range.max = String(need);
+    }
+  }
 
   function propose(i: number, text: string, fromSlider: boolean): void {
     const candidate = current.map((v, j) => (j === i ? text : String(v)));
@@ -247,6 +263,7 @@ function componentsControl(
     element: fieldset,
     sync(value) {
       current = [...(value as readonly number[])];
+      if (spec.kind === 'axis') fitAxisRange(current);
       rows.forEach((r, i) => r.sf.set(current[i]!));
       if (!rows.some((r) => r.sf.field.matches(':focus'))) showError(err, rows.map((x) => x.sf.field), null);
       if (note && spec.kind === 'axis') {

@@ -53,7 +53,16 @@ test.describe('axis-angle-matrix', () => {
   test('controls: preset axis and angle field turn the F; an entry traces to its term and its column', async ({ page }) => {
     await page.goto('embed.html?demo=axis-angle-matrix');
     await waitForPane(page, KEY);
+    // The default axis (2, 3, 6): each slider spans ±6 and holds its own component, none pinned at an end.
+    const sliders = ['x', 'y', 'z'].map((c) => page.getByRole('slider', { name: `Axis u, ${c}` }));
+    for (const [i, value] of ['2', '3', '6'].entries()) {
+      await expect(sliders[i]!).toHaveValue(value);
+      await expect(sliders[i]!).toHaveAttribute('max', '6');
+    }
     await page.getByRole('button', { name: '(1, 1, 1)', exact: true }).click();
+    // Back to ±1 for a unit-sized axis.
+    await expect(sliders[0]!).toHaveAttribute('max', '1');
+    await expect(sliders[0]!).toHaveValue('1');
     await page.getByRole('textbox', { name: 'Angle β in degrees' }).fill('120');
     await settle(page);
     // 120° about (1, 1, 1) sends (x, y, z) to (z, x, y).
