@@ -44,8 +44,13 @@ export interface StandardSceneOptions {
   readonly far?: number;
   /** The camera's up (default +z). */
   readonly up?: Vec3;
-  /** The axes' letters (default i, j, k) and length (default 1.4); false for no axes. */
-  readonly axes?: false | { readonly letters?: readonly [string, string, string]; readonly length?: number };
+  /**
+   * The axes' letters (default i, j, k), colours (default the palette's i, j, k: red, green, blue) and length
+   * (default 1.4); false for no axes.
+   */
+  readonly axes?:
+    | false
+    | { readonly letters?: readonly [string, string, string]; readonly colors?: readonly [string, string, string]; readonly length?: number };
   /** Studio lights, for views with lit objects (default none: the primitives are unlit). */
   readonly lights?: boolean | LightOptions;
 }
@@ -80,7 +85,7 @@ export function standardScene(track: Track, options: StandardSceneOptions): Stan
   const camera = perspectiveCamera(options.eye, target, options.fov, options.far, options.up);
   if (options.lights) scene.add(studioLights(options.lights === true ? {} : options.lights));
   const style = options.axes ?? {};
-  const axes = style ? letteredAxes(track, [palette.x, palette.y, palette.z], style.letters ?? ['i', 'j', 'k'], style.length ?? 1.4, halo) : null;
+  const axes = style ? letteredAxes(track, style.colors ?? [palette.x, palette.y, palette.z], style.letters ?? ['i', 'j', 'k'], style.length ?? 1.4, halo) : null;
   if (axes) scene.add(axes);
   return {
     palette,

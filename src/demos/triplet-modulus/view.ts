@@ -5,6 +5,7 @@
 // angles to the (1, i, j) part, and the hypotenuse then ends exactly on the sphere (Pythagoras).
 import { cross, length3, normalize3, scale3, type Vec3 } from '../../math/index.ts';
 import { Arrow, marker, Rod, textLabel, unitSphere } from '../../stage/primitives/index.ts';
+import { currentPalette } from '../../stage/palette.ts';
 import { standardScene } from '../../stage/scene.ts';
 import type { DemoView } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
@@ -20,8 +21,10 @@ export function kDirection(part: Vec3): Vec3 {
 }
 
 export function createView({ track }: ViewTools): DemoView<TripletModulusParams, TripletModulusOutputs> {
-  const view = standardScene(track, { eye: CAMERA, axes: { letters: ['1', 'i', 'j'], length: 1.45 } });
-  const { palette, halo } = view;
+  // The site's colours: i red and j green, as everywhere; the real axis 1 in the axis grey (as in hypersphere).
+  const palette = currentPalette();
+  const view = standardScene(track, { eye: CAMERA, axes: { letters: ['1', 'i', 'j'], colors: [palette.axis, palette.x, palette.y], length: 1.45 } });
+  const { halo } = view;
 
   const sphere = unitSphere(track, palette.neutral, 1);
   const sphereLabel = textLabel(track, 'radius |z1| |z2|', palette.neutral, 0.15, halo);

@@ -72,6 +72,9 @@ describe('standardScene', () => {
     expectClose(arrows.map((a) => world(a, 0, 1.4, 0)).flat(), [1.4, 0, 0, 0, 1.4, 0, 0, 0, 1.4]);
     const short = standardScene(track, { eye: [5, 3, 3], axes: { letters: ['r', 'g', 'b'], length: 1.3 } }).axes!;
     expectClose(short.children.map((a) => world(a, 0, 1.3, 0)).flat(), [1.3, 0, 0, 0, 1.3, 0, 0, 0, 1.3]);
+    // triplet-modulus's axes 1, i, j: i and j keep the site's red and green, 1 takes the axis grey.
+    const triplet = standardScene(track, { eye: [5, 3, 3], axes: { letters: ['1', 'i', 'j'], colors: [LIGHT.axis, LIGHT.x, LIGHT.y] } }).axes!;
+    expect((triplet.children as Arrow[]).map((a) => `#${a.material.color.getHexString()}`)).toEqual([LIGHT.axis, LIGHT.x, LIGHT.y]);
     const none = standardScene(track, { eye: [5, 3, 3], axes: false });
     expect(none.axes).toBeNull();
     expect(none.scene.children).toHaveLength(0);
