@@ -44,6 +44,9 @@ test.describe('triplet-modulus', () => {
     const tip = new Vector3(-20, -5, -17).divideScalar(Math.sqrt(3034));
     await expectAt(page, head(tip), ORANGE, 'product head');
     await expectAt(page, tip.clone().normalize(), TEAL, 'where the law wants the tip, on the sphere');
+    // The vertical axis is j, green as j is everywhere on the site (it was blue, k's colour), up to its end.
+    await expectAt(page, new Vector3(0, 0, 1.1), hexToRgb(LIGHT.y), 'the j axis, green');
+    await expectAt(page, new Vector3(0, 0, 1.25), hexToRgb(LIGHT.y), 'the j axis near its end');
   });
 
   test('controls: ij = −1 overshoots, and the fourth unit k makes the law hold', async ({ page }) => {

@@ -12,6 +12,8 @@ import type { ViewTools } from '../contract.ts';
 import type { TripletModulusOutputs, TripletModulusParams } from './index.ts';
 
 const CAMERA: Vec3 = [1.3, -4.0, 1.65];
+/** The axes' length, each way: the sphere of radius 1 and the letters at the ends fit in the pane. */
+const AXIS_LENGTH = 1.3;
 
 /** The direction the k part is drawn in: across both the (1, i, j) part and the line of sight. */
 export function kDirection(part: Vec3): Vec3 {
@@ -23,7 +25,7 @@ export function kDirection(part: Vec3): Vec3 {
 export function createView({ track }: ViewTools): DemoView<TripletModulusParams, TripletModulusOutputs> {
   // The site's colours: i red and j green, as everywhere; the real axis 1 in the axis grey (as in hypersphere).
   const palette = currentPalette();
-  const view = standardScene(track, { eye: CAMERA, axes: { letters: ['1', 'i', 'j'], colors: [palette.axis, palette.x, palette.y], length: 1.45 } });
+  const view = standardScene(track, { eye: CAMERA, axes: { letters: ['1', 'i', 'j'], colors: [palette.axis, palette.x, palette.y], length: AXIS_LENGTH }, fov: 34 });
   const { halo } = view;
 
   const sphere = unitSphere(track, palette.neutral, 1);
@@ -40,7 +42,7 @@ export function createView({ track }: ViewTools): DemoView<TripletModulusParams,
   const onSphere = marker(track, palette.input, 0.05);
   const zeroLabel = textLabel(track, 'z1 z2 = 0', palette.text, 0.18, halo);
   // The negative half of each axis, faint: the product often lands there.
-  const tails = [0, 1, 2].map((i) => new Rod(track, palette.neutral, { radius: 0.006, opacity: 0.6 }).set([0, 0, 0], [i === 0 ? -1.45 : 0, i === 1 ? -1.45 : 0, i === 2 ? -1.45 : 0]));
+  const tails = [0, 1, 2].map((i) => new Rod(track, palette.neutral, { radius: 0.006, opacity: 0.6 }).set([0, 0, 0], [i === 0 ? -AXIS_LENGTH : 0, i === 1 ? -AXIS_LENGTH : 0, i === 2 ? -AXIS_LENGTH : 0]));
   view.scene.add(...tails, sphere, gap, target, hypotenuse, product, part, kPart, onSphere, zeroLabel);
 
   return {
