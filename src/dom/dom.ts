@@ -80,11 +80,21 @@ export function prefersReducedMotion(): boolean {
 let overflowWatcher: ResizeObserver | null = null;
 let contentWatcher: MutationObserver | null = null;
 const scrollBoxes = new WeakMap<Element, string>();
+
+/** Says on the box which of its sides hides more of its content (data-more="left right", or none), for the fade and
+ * the hint that show a reader it scrolls (main.css). Changes no size, so it may run in the ResizeObserver's turn. */
+function markHiddenSides(box: HTMLElement): void {
+  const hidden = box.scrollWidth - box.clientWidth;
+  const sides = [box.scrollLeft > 1 ? 'left' : '', hidden - box.scrollLeft > 1 ? 'right' : ''].filter(Boolean).join(' ');
+  if (sides) box.dataset.more = sides;
+  else delete box.dataset.more;
+}
+
 /**
- * Makes a box that scrolls sideways (a wide equation) reachable from the keyboard: it takes a tab
- * stop only while its content is wider than it is. Checked when the box is resized and when anything
- * inside it changes (a live equation typeset anew), in the ResizeObserver's turn, without forcing a
- * layout. While it scrolls it is a group named by `label`.
+ * Makes a box that scrolls sideways (a wide equation) reachable from the keyboard, and visibly so: it takes a tab
+ * stop only while its content is wider than it is, and says which side hides more (markHiddenSides). Checked when the
+ * box is resized or scrolled and when anything inside it changes (a live equation typeset anew), in the
+ * ResizeObserver's turn, without forcing a layout. While it scrolls it is a group named by `label`.
  */
 export function keyboardScrollable<T extends HTMLElement>(el: T, label = 'Wide formula: scroll sideways'): T {
   overflowWatcher ??= new ResizeObserver((entries) => {
@@ -93,6 +103,7 @@ export function keyboardScrollable<T extends HTMLElement>(el: T, label = 'Wide f
       // A box off screen in a section the browser skips (content-visibility: auto) is reported with no size: keep
       // what it was found to be when last laid out (a tool that measures it lays it out and finds it overflowing).
       if (entry.contentRect.width === 0 && entry.contentRect.height === 0) continue;
+      markHiddenSides(box);
       if (box.scrollWidth > box.clientWidth + 1) {
         box.tabIndex = 0;
         if (!box.hasAttribute('role')) box.setAttribute('role', 'group');
@@ -116,6 +127,7 @@ export function keyboardScrollable<T extends HTMLElement>(el: T, label = 'Wide f
     }
   });
   scrollBoxes.set(el, label);
+  el.addEventListener('scroll', () => markHiddenSides(el), { passive: true });
   overflowWatcher.observe(el);
   contentWatcher.observe(el, { childList: true, subtree: true, characterData: true });
   return el;

@@ -2,6 +2,7 @@
 // elements (for the live readouts, built with createElementNS, never from markup).
 
 import { parseTex } from './parse.ts';
+import { breakPieces } from './lines.ts';
 import type { MathNode } from './tree.ts';
 
 const ESCAPES: Record<string, string> = { '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' };
@@ -24,11 +25,35 @@ function build(node: MathNode | string): Node {
   return element;
 }
 
-/** Typesets `tex` into `target`, replacing what was there. */
+/** The body of a parsed equation: the children of <math><semantics><mrow>. */
+function bodyOf(root: MathNode): readonly MathNode[] {
+  const semantics = root.children[0] as MathNode;
+  return (semantics.children[0] as MathNode).children as MathNode[];
+}
+
+/**
+ * Typesets `tex` into `target`, replacing what was there. An equation with places to break (lines.ts) becomes a run of
+ * inline <math> pieces that wraps like words (a display equation's pieces keep display style, and the run is a block of
+ * its own), in a <span class="tex-lines"> that keeps the whole TeX source in its data-tex (the pieces have no
+ * annotation of their own).
+ */
 export function renderTex(target: Element, tex: string, display = false): void {
   const { root, errors } = parseTex(tex, display);
   // A demo wrote TeX outside the subset: a bug, said once on the console (which every browser test
   // watches), and shown in place as an <merror>.
   if (errors.length) console.warn(`tex: ${errors.join('; ')} in ${JSON.stringify(tex)}`);
-  target.replaceChildren(build(root));
+  const pieces = breakPieces(bodyOf(root));
+  if (pieces.length < 2) {
+    target.replaceChildren(build(root));
+    return;
+  }
+  const lines = document.createElement('span');
+  lines.setAttribute('class', display ? 'tex-lines tex-lines--display' : 'tex-lines');
+  lines.setAttribute('data-tex', tex);
+  const attrs: Record<string, string> = display ? { class: 'tex', displaystyle: 'true' } : { class: 'tex' };
+  pieces.forEach((piece, i) => {
+    if (i > 0) lines.append(document.createElement('wbr'));
+    lines.append(build({ tag: 'math', attrs, children: [{ tag: 'mrow', children: piece }] }));
+  });
+  target.replaceChildren(lines);
 }

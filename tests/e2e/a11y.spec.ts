@@ -3,7 +3,7 @@
 // reaches and changes a demo; canvases have text alternatives; phones get no sideways scroll,
 // 44-pixel controls, equations that scroll in their own box, and a swipe over a demo scrolls.
 import type { Page } from '@playwright/test';
-import { axe, DEMO_IDS, expect, expectInsideSections, mountAll, settle, strictPolicy, test, waitForPane } from './fixtures/index.ts';
+import { axe, DEMO_IDS, expect, expectInsideSections, installFormulaCheck, mountAll, settle, strictPolicy, test, waitForPane } from './fixtures/index.ts';
 
 /** axe on the page as it is, in the light scheme, and its colours again in the dark one. */
 async function axeBothSchemes(page: Page, what: string): Promise<void> {
@@ -154,9 +154,24 @@ test.describe('phones', () => {
 
   test('the article: no sideways scroll, controls at least 44 px tall, wide equations scroll in their own box, every demo inside its section', async ({ page }) => {
     test.setTimeout(120_000);
+    await installFormulaCheck(page);
     await page.goto('index.html');
     await mountAll(page);
     await expectPhoneLayout(page, 'the article');
+    // Scrolled through from top to bottom, no equation on screen is cut off without a sign that it scrolls.
+    const clipped = await page.evaluate(async () => {
+      const frame = (): Promise<void> => new Promise((r) => requestAnimationFrame(() => r()));
+      const check = (window as unknown as { __clippedFormulas: () => string[] }).__clippedFormulas;
+      const cut = new Set<string>();
+      for (let y = 0; y < document.documentElement.scrollHeight; y += Math.round(innerHeight * 0.8)) {
+        scrollTo(0, y);
+        await frame();
+        await frame();
+        for (const f of check()) cut.add(f);
+      }
+      return [...cut];
+    });
+    expect(clipped, 'equations cut off on a phone').toEqual([]);
     await expectInsideSections(page, 'the article on a phone');
     const wide = await page.evaluate(() =>
       [...document.querySelectorAll<HTMLElement>('.eq')].map((eq) => ({ scroll: eq.scrollWidth > eq.clientWidth, overflowX: getComputedStyle(eq).overflowX, right: eq.getBoundingClientRect().right })),

@@ -1,8 +1,9 @@
 // Nothing is covered: on a laptop's screen the 3D view sticks beside its controls while the page scrolls, and it
 // must never slide over a control, a readout line or a panel of its own demo (or of another). At common laptop
 // sizes, the article is scrolled through every demo in steps of a third of the window, and at each step every
-// control and readout line on screen must be the top element at its own centre.
-import { expect, mountAll, test } from './fixtures/index.ts';
+// control and readout line on screen must be the top element at its own centre, and no equation on screen may be cut
+// off without a sign that it scrolls (issue 20, point 2: clippedFormulas in fixtures/tex.ts).
+import { expect, installFormulaCheck, mountAll, test } from './fixtures/index.ts';
 
 const SIZES = [
   { width: 1280, height: 800 },
@@ -11,17 +12,20 @@ const SIZES = [
   { width: 1920, height: 1080 },
 ];
 
-test('at four laptop sizes, scrolling through every demo, no control or readout line is ever covered', async ({ page }) => {
+test('at four laptop sizes, scrolling through every demo, no control or readout line is ever covered, no equation cut off', async ({ page }) => {
   test.setTimeout(240_000);
+  await installFormulaCheck(page);
   await page.setViewportSize(SIZES[0]!);
   await page.goto('index.html');
   await mountAll(page);
   for (const size of SIZES) {
     await page.setViewportSize(size);
-    const covered = await page.evaluate(async () => {
+    const { covered, clipped } = await page.evaluate(async () => {
       const frame = (): Promise<void> => new Promise((r) => requestAnimationFrame(() => r()));
       const TARGETS = 'input, select, textarea, button, summary, a.action, .readout';
       const found = new Set<string>();
+      const cut = new Set<string>();
+      const clippedHere = (window as unknown as { __clippedFormulas: () => string[] }).__clippedFormulas;
       const describe = (el: Element, hit: Element): string => {
         const demo = el.closest('figure.demo')?.getAttribute('data-demo');
         const name = el.getAttribute('aria-label') ?? el.textContent?.trim().slice(0, 30) ?? '';
@@ -34,6 +38,10 @@ test('at four laptop sizes, scrolling through every demo, no control or readout 
         for (let y = top - innerHeight / 2; y < top + figure.offsetHeight; y += step) {
           scrollTo(0, y);
           await frame();
+          // A section the browser skipped until now is laid out in this frame; its boxes say they scroll in the
+          // ResizeObserver's turn, after the layout: one more frame before the equations are looked at.
+          await frame();
+          for (const f of clippedHere()) cut.add(f);
           for (const el of figure.querySelectorAll<HTMLElement>(TARGETS)) {
             const r = el.getBoundingClientRect();
             if (r.width < 2 || r.height < 2 || el.closest('[hidden], .visually-hidden')) continue;
@@ -47,8 +55,9 @@ test('at four laptop sizes, scrolling through every demo, no control or readout 
           }
         }
       }
-      return [...found];
+      return { covered: [...found], clipped: [...cut] };
     });
     expect(covered, `covered at ${size.width}×${size.height}`).toEqual([]);
+    expect(clipped, `cut off at ${size.width}×${size.height}`).toEqual([]);
   }
 });

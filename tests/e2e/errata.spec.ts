@@ -3,7 +3,7 @@
 // matrices agree with three.js; real controls show the lucky cases and Table 1's numbers.
 import type { Page } from '@playwright/test';
 import { Matrix4, Vector3 } from 'three';
-import { expect, settle, test } from './fixtures/index.ts';
+import { expect, settle, test, texOf } from './fixtures/index.ts';
 
 function rowMajor(axis: number[], deg: number): number[] {
   const e = new Matrix4().makeRotationAxis(new Vector3(...axis).normalize(), (deg * Math.PI) / 180).elements;
@@ -75,8 +75,8 @@ test.describe('errata', () => {
     const table = page.locator('.er-card[data-item="table1"]');
     await expect(table).toBeVisible();
     await expect(page.locator('.er-card:visible')).toHaveCount(1);
-    const printed = (await table.locator('.er-formula').nth(0).locator('annotation').textContent()) ?? '';
-    const corrected = (await table.locator('[data-role="paper-corrected"] annotation').textContent()) ?? '';
+    const printed = await texOf(table.locator('.er-formula').nth(0));
+    const corrected = await texOf(table.locator('[data-role="paper-corrected"]'));
     expect(printed).toContain('\\boxed{200}');
     expect(printed).toContain('\\boxed{514}');
     expect(corrected).toContain('\\boxed{400}');

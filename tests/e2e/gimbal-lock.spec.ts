@@ -5,7 +5,7 @@
 import type { Locator, Page } from '@playwright/test';
 import { Euler, Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { colourDistance, countOnScreen, expect, hexToRgb, type Image, pixel, projectInTest, settle, shot, test, waitForPane } from './fixtures/index.ts';
+import { colourDistance, countOnScreen, expect, hexToRgb, type Image, pixel, projectInTest, settle, shot, test, texOf, waitForPane } from './fixtures/index.ts';
 
 const GIMBAL = 'gimbal-lock/gimbal';
 const QUAT = 'gimbal-lock/quaternion';
@@ -19,9 +19,9 @@ function zyx(yaw: number, pitch: number, roll: number): Quaternion {
   return new Quaternion().setFromEuler(new Euler(rad(roll), rad(pitch), rad(yaw), 'ZYX'));
 }
 
-/** The quaternion of the "Quaternion" readout, read from its TeX annotation: [w, x, y, z]. */
+/** The quaternion of the "Quaternion" readout, read from its TeX source: [w, x, y, z]. */
 async function readQuat(root: Locator): Promise<Quaternion> {
-  const tex = await root.locator('.readout', { hasText: 'Quaternion' }).locator('annotation').first().textContent();
+  const tex = await texOf(root.locator('.readout', { hasText: 'Quaternion' }));
   const s = (tex ?? '').replace(/^q\s*=\s*/, '').replace(/\\,|\s/g, '');
   const m = /^([-+]?[\d.]+)([-+][\d.]+)i([-+][\d.]+)j([-+][\d.]+)k$/.exec(s);
   if (!m) throw new Error(`cannot read the quaternion from ${tex}`);

@@ -5,7 +5,7 @@ import type { Page } from '@playwright/test';
 import { Quaternion, Vector3 } from 'three';
 import { EDGE } from '../../src/demos/hypersphere/view.ts';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures/index.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, texOf, waitForPane } from './fixtures/index.ts';
 
 const ORANGE = hexToRgb(LIGHT.output);
 const SPACE = 'hypersphere/space';
@@ -38,7 +38,7 @@ test.describe('hypersphere', () => {
       const half = (angle * Math.PI) / 360;
       expect(await orangeAt(page, 'hypersphere/circle', new Vector3(Math.sin(half), Math.cos(half), 0)), `1D q at ${angle}°`).toBeGreaterThanOrEqual(8);
       expect(await orangeAt(page, 'hypersphere/circle', new Vector3(Math.tan((angle * Math.PI) / 720), 0, 0)), `1D p at ${angle}°`).toBeGreaterThanOrEqual(6);
-      const shown = await page.locator('.readout', { hasText: 'Distance' }).locator('annotation').textContent();
+      const shown = await texOf(page.locator('.readout', { hasText: 'Distance' }));
       expect(shown).toContain(`= ${Number(p.length().toFixed(3))}`);
     }
   });
@@ -56,8 +56,7 @@ test.describe('hypersphere', () => {
     await settle(page);
     const far = image(359)!;
     expect(far.length()).toBeGreaterThan(200);
-    const annotation = page.locator('.readout', { hasText: 'Distance' }).locator('annotation');
-    await expect(annotation).toContainText(`= ${Number(far.length().toFixed(3))}`);
+    await expect.poll(() => texOf(page.locator('.readout', { hasText: 'Distance' }))).toContain(`= ${Number(far.length().toFixed(3))}`);
     await expect(page.locator('.demo-summary')).toContainText(`${Number(far.length().toFixed(3))} from the centre`);
     // Far out, q is shown by a wide arrow head at the edge of the view along û.
     expect(await orangeAt(page, SPACE, edge, 3)).toBeGreaterThanOrEqual(40);

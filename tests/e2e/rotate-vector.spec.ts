@@ -4,7 +4,7 @@
 // algebra, driven by the real buttons.
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, waitForPane } from './fixtures/index.ts';
+import { countOnScreen, expect, hexToRgb, projectInTest, settle, test, texOf, texSources, waitForPane } from './fixtures/index.ts';
 
 const ORANGE = hexToRgb(LIGHT.output);
 const KEY = 'rotate-vector/main';
@@ -143,7 +143,7 @@ test.describe('rotate-vector', () => {
     expect((await tipHits(page, w)).hits, 'w after a 60° turn').toBeGreaterThanOrEqual(5);
     // The paper's Q for α = 30°: cos 30° + k sin 30°, and the turn θ = 2α = 60°.
     await expect(page.locator('.demo-readouts')).toContainText('The turn');
-    await expect(page.locator('.readout', { hasText: 'The turn' }).locator('annotation')).toHaveText('\\theta = 2\\alpha = 60^\\circ');
+    await expect.poll(() => texOf(page.locator('.readout', { hasText: 'The turn' }))).toBe('\\theta = 2\\alpha = 60^\\circ');
   });
 
   test("the step-through of the paper's example, one step at a time and all at once", async ({ page }) => {
@@ -158,7 +158,7 @@ test.describe('rotate-vector', () => {
     await expect(figure.getByRole('button', { name: 'Previous step' })).toBeDisabled();
     await expect(steps.nth(0)).toBeVisible();
     await expect(steps.nth(1)).toBeHidden();
-    expect(await steps.nth(0).locator('annotation').nth(1).textContent()).toBe(
+    expect((await texSources(steps.nth(0)))[1]).toBe(
       'Q = \\tfrac{\\sqrt{2}}{2} + \\tfrac{\\sqrt{2}}{2}\\,i,\\qquad Q^{*} = \\tfrac{\\sqrt{2}}{2} - \\tfrac{\\sqrt{2}}{2}\\,i',
     );
     const next = figure.getByRole('button', { name: 'Next step' });
@@ -168,13 +168,13 @@ test.describe('rotate-vector', () => {
     await expect(steps.nth(5)).toBeVisible();
     // Numbered as itself, not as the first of the list's visible items.
     await expect(steps.nth(5)).toHaveJSProperty('value', 6);
-    expect(await steps.nth(5).locator('annotation').first().textContent()).toBe(
+    expect(await texOf(steps.nth(5))).toBe(
       'Q\\,v\\,Q^{*} = \\tfrac{1}{2}\\,j + \\tfrac{1}{2}\\,k - \\tfrac{1}{2}\\,j + \\tfrac{1}{2}\\,k = k',
     );
     // Q* v Q (the real radio button): the last line now ends at −k, the clockwise turn.
     await figure.getByRole('radio', { name: /Q\* v Q/ }).check();
     await expect(steps.nth(5)).toContainText('clockwise');
-    await expect(steps.nth(5).locator('annotation').first()).toHaveText(/= -k$/);
+    await expect.poll(() => texOf(steps.nth(5))).toMatch(/= -k$/);
     await figure.getByRole('button', { name: 'Show all steps' }).click();
     await expect(status).toHaveText('All 6 steps');
     for (let i = 0; i < 6; i++) await expect(steps.nth(i)).toBeVisible();

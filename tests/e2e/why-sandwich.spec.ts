@@ -2,10 +2,10 @@
 // or not, the drawn vector part where three.js puts the turned v, the arc of the turn in the sense the
 // reader set (270° counter-clockwise, not 90° clockwise), the turn and the stretch of a non-unit Q set
 // through the URL, and §3's derivation numbers against a Hamilton product done in the test.
-import type { Locator, Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countOnScreen, expect, hexToRgb, pixel, projectInTest, settle, shotOf, test, waitForPane } from './fixtures/index.ts';
+import { countOnScreen, expect, hexToRgb, pixel, projectInTest, settle, shotOf, test, texOf, waitForPane } from './fixtures/index.ts';
 
 const KEY = 'why-sandwich/main';
 const ORANGE = hexToRgb(LIGHT.output);
@@ -45,11 +45,6 @@ function headPoint(tip: Vector3, back = 0.09): Vector3 {
 async function orangeAt(page: Page, world: Vector3): Promise<number> {
   const at = await projectInTest(page, KEY, headPoint(world));
   return await countOnScreen(page, at, ORANGE, 1, 45);
-}
-
-/** The TeX source the typesetter keeps in its MathML annotation. */
-async function texOf(locator: Locator): Promise<string> {
-  return (await locator.locator('annotation').first().textContent()) ?? '';
 }
 
 /** Hamilton product on [w, x, y, z] tuples, written out here (not src/math). */

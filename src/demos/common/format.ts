@@ -43,14 +43,15 @@ export function vecWords(v: Vec3, digits = 3): string {
   return `(${v.map((x) => num(x, digits)).join(', ')})`;
 }
 
-/** A quaternion (or a triplet a + bi + cj) for reading: "1 + 3i − j + 2k", zero parts left out, "0" if all are. */
+/** A quaternion (or a triplet a + bi + cj) for reading: "1 + 3i − j + 2k", zero parts left out, "0" if all are. A
+ * sign is held to its term by a no-break space, so that a line in a sentence breaks before a sign, never after it. */
 export function quatWords(q: readonly number[], digits = 3): string {
   const parts: string[] = [];
   q.forEach((x, i) => {
     const s = num(Math.abs(x), digits);
     if (s === '0') return;
     const body = i === 0 ? s : `${s === '1' ? '' : s}${'ijk'[i - 1]}`;
-    parts.push(parts.length === 0 ? (x < 0 ? `−${body}` : body) : `${x < 0 ? '−' : '+'} ${body}`);
+    parts.push(parts.length === 0 ? (x < 0 ? `−${body}` : body) : `${x < 0 ? '−' : '+'}\u00a0${body}`);
   });
   return parts.length ? parts.join(' ') : '0';
 }

@@ -5,6 +5,9 @@ import { Quaternion, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import demo, { compute, viewScale } from '../../../src/demos/hamilton-product/index.ts';
 
+/** The words with their no-break spaces (a sign held to its term) read as spaces. */
+const spaced = (s: string): string => s.replace(/\u00a0/g, ' ');
+
 type Q4 = [number, number, number, number];
 const threeProduct = (a: Q4, b: Q4): number[] => {
   const r = new Quaternion(a[1], a[2], a[3], a[0]).multiply(new Quaternion(b[1], b[2], b[3], b[0]));
@@ -57,7 +60,7 @@ describe('hamilton-product compute', () => {
   it('draws the longest arrow 1.4 long, and says the result in words', () => {
     const o = compute({ p: [1, 2, -1, 0], q: [2, 1, 1, 1] });
     expect(viewScale(o)).toBeCloseTo(1.4 / Math.sqrt(14), 12);
-    expect(demo.describe({ p: [1, 2, -1, 0], q: [2, 1, 1, 1] }, o)).toBe(
+    expect(spaced(demo.describe({ p: [1, 2, -1, 0], q: [2, 1, 1, 1] }, o))).toBe(
       'PQ = 1 + 4i − 3j + 4k and QP = 1 + 6i + j − 2k for P = 1 + 2i − j, Q = 2 + i + j + k: PQ − QP = 2 p⃗×q⃗ = (−2, −4, 6).',
     );
   });

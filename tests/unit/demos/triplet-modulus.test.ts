@@ -6,6 +6,9 @@ import { describe, expect, it } from 'vitest';
 import demo, { compute, type TripletModulusParams } from '../../../src/demos/triplet-modulus/index.ts';
 import { expand } from '../../../src/demos/triplet-modulus/terms.ts';
 
+/** The words with their no-break spaces (a sign held to its term) read as spaces. */
+const spaced = (s: string): string => s.replace(/\u00a0/g, ' ');
+
 const base: TripletModulusParams = { z1: [1, 2, 6], z2: [-4, 3, 7], ij: '1', fourth: false, z1k: 0, z2k: 0 };
 
 describe('triplet-modulus compute', () => {
@@ -61,11 +64,11 @@ describe('triplet-modulus compute', () => {
   });
 
   it('says what it shows in words', () => {
-    expect(demo.describe(base, compute(base))).toBe(
+    expect(spaced(demo.describe(base, compute(base)))).toBe(
       'With ij = ji = +1, (1 + 2i + 6j)(−4 + 3i + 7j) = −20 − 5i − 17j, and |z₁|²|z₂|² = 3034 but |z₁z₂|² = 714: the modulus law fails.',
     );
     const q = { ...base, fourth: true };
-    expect(demo.describe(q, compute(q))).toBe(
+    expect(spaced(demo.describe(q, compute(q)))).toBe(
       'With a fourth unit k (ij = k, ji = −k), (1 + 2i + 6j)(−4 + 3i + 7j) = −52 − 5i − 17j − 4k, and |z₁|²|z₂|² = 3034 = |z₁z₂|²: the modulus law holds.',
     );
   });
@@ -89,7 +92,7 @@ describe('triplet-modulus: the words and the verdict (issue 16)', () => {
     const p = { ...base, z1: [0, 0.001, 0.001], z2: [0, 0.001, 0.001] } as TripletModulusParams;
     const o = compute(p);
     expect(o.holds).toBe(false);
-    expect(demo.describe(p, o)).toBe('With ij = ji = +1, (0.001i + 0.001j)(0.001i + 0.001j) = 0, and |z₁|²|z₂|² = 4 × 10⁻¹² but |z₁z₂|² = 0: the modulus law fails.');
+    expect(spaced(demo.describe(p, o))).toBe('With ij = ji = +1, (0.001i + 0.001j)(0.001i + 0.001j) = 0, and |z₁|²|z₂|² = 4 × 10⁻¹² but |z₁z₂|² = 0: the modulus law fails.');
   });
 
   it('a gap below what doubles can show still fails, and says by how much', () => {

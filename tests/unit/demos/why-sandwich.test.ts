@@ -14,6 +14,9 @@ import { scale3 } from '../../../src/math/index.ts';
 import { defaults, isValid } from '../../../src/params/schema.ts';
 import { AngleArc } from '../../../src/stage/primitives/index.ts';
 
+/** The words with their no-break spaces (a sign held to its term) read as spaces. */
+const spaced = (s: string): string => s.replace(/\u00a0/g, ' ');
+
 const base = defaults(demo.params) as WhySandwichParams;
 const S = Math.SQRT1_2;
 const real = (min: number, max: number) => fc.double({ min, max, noNaN: true, noDefaultInfinity: true });
@@ -49,7 +52,7 @@ describe('why-sandwich', () => {
     close(o.vector!, [S, S, S]);
     expect(o.pure).toBe(false);
     expect(o.alwaysPure).toBe(false);
-    expect(demo.describe(base, o)).toBe('Q v with v = (1, 0, 1) gives −0.707 + 0.707i + 0.707j + 0.707k: its real part −0.707 is not zero, so it is not a vector.');
+    expect(spaced(demo.describe(base, o))).toBe('Q v with v = (1, 0, 1) gives −0.707 + 0.707i + 0.707j + 0.707k: its real part −0.707 is not zero, so it is not a vector.');
   });
 
   it('v Q has the same real part as Q v, and a perpendicular v makes Q v pure for that v only', () => {
