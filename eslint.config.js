@@ -53,6 +53,22 @@ export default tseslint.config(
     files: ['src/dom/**/*.ts', 'src/tex/**/*.ts'],
     rules: { 'no-restricted-imports': ['error', { patterns: [{ regex: '^\\.\\./(?!dom/|tex/)', message: 'dom and tex are the lowest UI layer: they import no other folder of the site.' }] }] },
   },
+  // The questions (issue 18) are read and checked by the mathematics alone: no DOM, no three.js, no host.
+  {
+    files: ['src/questions/**/*.ts'],
+    rules: {
+      'no-restricted-imports': [
+        'error',
+        {
+          patterns: [
+            { group: ['three', 'three/*'], message: 'a question is checked by src/math alone.' },
+            { regex: '^(\\.\\./)+(ui|pages|stage|dom|tex)/', message: 'a question is checked by src/math alone.' },
+          ],
+        },
+      ],
+      'no-restricted-globals': ['error', 'document', 'window'],
+    },
+  },
   {
     files: ['src/params/**/*.ts', 'src/stage/**/*.ts'],
     rules: {
