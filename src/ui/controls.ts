@@ -20,6 +20,7 @@ import {
   type VectorSpec,
 } from '../params/schema.ts';
 import { h } from '../dom/dom.ts';
+import './controls.css';
 
 export interface ControlEvents {
   /** A valid new value from the reader. */
@@ -57,6 +58,79 @@ function showError(line: HTMLElement, inputs: HTMLInputElement[], message: strin
     if (message === null) input.removeAttribute('aria-invalid');
     else input.setAttribute('aria-invalid', 'true');
   }
+}
+
+/** The thumb's width in Chromium and Firefox: the track's usable length is the range's width less this. */
+const THUMB_PX = 16;
+/** How far a finger moves before its direction says whether it drags the slider or scrolls the page. */
+const SLOP_PX = 8;
+
+/** Sets a range to `n` (the browser snaps it to the step and the bounds) and, if it moved, tells its listeners. */
+function moveRange(range: HTMLInputElement, n: number): void {
+  const before = range.value;
+  range.value = String(n);
+  if (range.value !== before) range.dispatchEvent(new Event('input', { bubbles: true }));
+}
+
+/** The value under a point of the range's track. */
+function valueAt(range: HTMLInputElement, clientX: number): number {
+  const r = range.getBoundingClientRect();
+  const f = (clientX - r.left - THUMB_PX / 2) / Math.max(1, r.width - THUMB_PX);
+  return Number(range.min) + Math.min(1, Math.max(0, f)) * (Number(range.max) - Number(range.min));
+}
+
+/**
+ * A swipe that starts on a slider belongs to the page unless it goes sideways. Chromium moves a range's thumb to the
+ * finger as soon as it touches, before anyone can know which way the finger will go, so on a touch screen the range
+ * takes no pointer events (controls.css) and its wrapper, which lets the browser pan vertically (touch-action), does
+ * this: a finger that first moves sideways drags the value from where it was, by the distance dragged at the track's
+ * scale (it never jumps to the finger); one that first moves up or down is the browser's, which scrolls and cancels
+ * the pointer; a tap does nothing (it may only be stopping a scroll). A mouse or pen there acts as on the range itself.
+ */
+function dragOnTouch(wrap: HTMLElement, range: HTMLInputElement): void {
+  let drag: { id: number; x0: number; y0: number; from: number; decided: boolean; touch: boolean } | null = null;
+  const begin = (): void => {
+    range.focus({ preventScroll: true });
+    drag!.decided = true;
+  };
+  wrap.addEventListener('pointerdown', (e) => {
+    // Where the range takes events itself (a fine pointer), it handles them.
+    if (e.target !== wrap || range.disabled || (e.pointerType !== 'touch' && e.button !== 0)) return;
+    drag = { id: e.pointerId, x0: e.clientX, y0: e.clientY, from: Number(range.value), decided: false, touch: e.pointerType === 'touch' };
+    wrap.setPointerCapture(e.pointerId);
+    if (drag.touch) return;
+    begin();
+    moveRange(range, valueAt(range, e.clientX));
+  });
+  wrap.addEventListener('pointermove', (e) => {
+    if (!drag || e.pointerId !== drag.id) return;
+    const dx = e.clientX - drag.x0;
+    if (!drag.decided) {
+      const dy = e.clientY - drag.y0;
+      if (Math.hypot(dx, dy) < SLOP_PX) return;
+      if (Math.abs(dy) >= Math.abs(dx)) {
+        drag = null;
+        return;
+      }
+      begin();
+      // The drag counts from here, so the slop the finger moved to say "sideways" moves nothing.
+      drag.x0 = e.clientX;
+      return;
+    }
+    if (drag.touch) {
+      const span = Number(range.max) - Number(range.min);
+      moveRange(range, drag.from + (dx / Math.max(1, range.getBoundingClientRect().width - THUMB_PX)) * span);
+    } else {
+      moveRange(range, valueAt(range, e.clientX));
+    }
+  });
+  const end = (e: PointerEvent): void => {
+    if (!drag || e.pointerId !== drag.id) return;
+    if (drag.decided && Number(range.value) !== drag.from) range.dispatchEvent(new Event('change', { bubbles: true }));
+    drag = null;
+  };
+  wrap.addEventListener('pointerup', end);
+  wrap.addEventListener('pointercancel', end);
 }
 
 /** A slider and a text field that show one number; used alone or as a component row. */
@@ -98,7 +172,9 @@ function sliderField(opts: {
       opts.onField(field.value);
     }
   });
-  const row = h('div', { class: 'slider-row' }, range, field, opts.unit ? h('span', { class: 'unit', 'aria-hidden': 'true' }, opts.unit) : null);
+  const track = h('span', { class: 'range-wrap' }, range);
+  dragOnTouch(track, range);
+  const row = h('div', { class: 'slider-row' }, track, field, opts.unit ? h('span', { class: 'unit', 'aria-hidden': 'true' }, opts.unit) : null);
   return {
     row,
     range,
@@ -112,6 +188,33 @@ function sliderField(opts: {
         range.setAttribute('aria-valuetext', `${fieldText(n)}${opts.unit === '°' ? ' degrees' : opts.unit ? ` ${opts.unit}` : ''}`);
     },
   };
+}
+
+/**
+ * − and + beside a number's field, one step each (one degree for an angle): on a phone's short track a finger moves
+ * the slider by a few degrees a pixel, so these hit the value the reader wants. Shown only where the slider has a
+ * row of its own (controls.css).
+ */
+function addSteps(
+  sf: { row: HTMLElement; field: HTMLInputElement },
+  spec: NumberSpec | AngleSpec,
+  unit: string | undefined,
+  set: (n: number) => void,
+  now: () => number,
+): void {
+  const decimals = (String(spec.step).split('.')[1] ?? '').length;
+  const amount = `${fieldText(spec.step)}${unit === '°' ? '°' : unit ? ` ${unit}` : ''}`;
+  const button = (dir: -1 | 1): HTMLButtonElement => {
+    const b = h('button', { type: 'button', class: 'step-button', 'aria-label': `${spec.label}: ${amount} ${dir < 0 ? 'less' : 'more'}` }, dir < 0 ? '−' : '+');
+    b.addEventListener('click', () => {
+      const n = Math.min(spec.max, Math.max(spec.min, now() + dir * spec.step));
+      set(Number(n.toFixed(decimals)));
+    });
+    return b;
+  };
+  sf.field.before(button(-1));
+  const unitMark = sf.field.nextElementSibling?.classList.contains('unit') ? sf.field.nextElementSibling : sf.field;
+  unitMark.after(button(1));
 }
 
 function numberControl(spec: NumberSpec | AngleSpec, stem: string, events: ControlEvents): Control {
@@ -149,6 +252,10 @@ function numberControl(spec: NumberSpec | AngleSpec, stem: string, events: Contr
     play.addEventListener('click', () => events.togglePlay?.(spec.name));
     sf.row.append(play);
   }
+  addSteps(sf, spec, unit, (n) => {
+    showError(err, [sf.field], null);
+    events.change(spec.name, n);
+  }, () => current);
   const element = h('div', { class: 'control control-number', 'data-param': spec.name }, label, sf.row, err);
   return {
     element,

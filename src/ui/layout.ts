@@ -4,6 +4,7 @@
 import type { AnyDemo } from '../demos/contract.ts';
 import { h } from '../dom/dom.ts';
 import type { Page } from './links.ts';
+import './phone-layout.css';
 
 export interface DemoLayout {
   /** The box the 3D view goes into. */

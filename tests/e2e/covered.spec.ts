@@ -2,7 +2,11 @@
 // must never slide over a control, a readout line or a panel of its own demo (or of another). At common laptop
 // sizes, the article is scrolled through every demo in steps of a third of the window, and at each step every
 // control and readout line on screen must be the top element at its own centre, and no equation on screen may be cut
-// off without a sign that it scrolls (issue 20, point 2: clippedFormulas in fixtures/tex.ts).
+// off without a sign that it scrolls (issue 20, point 2: clippedFormulas in fixtures/tex.ts). On a phone's screen
+// (360×780) a view of one pane stays at the top while its controls scroll under it, as a page's header would (issue
+// 20, point 4): what is under a view held there (or being pushed off by the end of its demo) counts as scrolled off,
+// that view takes at most 45% of the screen, nothing else may be covered, and every control must have been seen
+// uncovered at some step.
 import { expect, installFormulaCheck, mountAll, test } from './fixtures/index.ts';
 
 const SIZES = [
@@ -10,9 +14,10 @@ const SIZES = [
   { width: 1366, height: 768 },
   { width: 1440, height: 900 },
   { width: 1920, height: 1080 },
+  { width: 360, height: 780 },
 ];
 
-test('at four laptop sizes, scrolling through every demo, no control or readout line is ever covered, no equation cut off', async ({ page }) => {
+test('at four laptop sizes and a phone\'s, scrolling through every demo, no control or readout line is ever covered, no equation cut off', async ({ page }) => {
   test.setTimeout(240_000);
   await installFormulaCheck(page);
   await page.setViewportSize(SIZES[0]!);
@@ -32,6 +37,24 @@ test('at four laptop sizes, scrolling through every demo, no control or readout 
         const by = hit.closest('figure.demo .demo-view') ? 'the 3D view' : `${hit.tagName.toLowerCase()}.${hit.className}`;
         return `${demo}: ${el.tagName.toLowerCase()} “${name}” under ${by}`;
       };
+      /** The bottom of a view held at the top of the screen, or pushed off it (0 if none is): the screen starts below it. */
+      const stuckBottom = (): number => {
+        let bottom = 0;
+        for (const view of document.querySelectorAll<HTMLElement>('.demo-view')) {
+          const r = view.getBoundingClientRect();
+          // (Beside the controls, on a wide screen, a view covers nothing under it: it is in a column of its own.)
+          if (getComputedStyle(view).position !== 'sticky' || r.top > 1 || r.bottom <= 0 || r.width < innerWidth * 0.75) continue;
+          if (r.height > innerHeight * 0.45) found.add(`${view.closest('figure.demo')?.getAttribute('data-demo')}: the view held at the top is ${Math.round(r.height)} px tall`);
+          bottom = Math.max(bottom, r.bottom);
+        }
+        return bottom;
+      };
+      const seen = new Set<Element>();
+      const sideways = new Set<Element>();
+      const shown = (el: Element): boolean => {
+        const r = el.getBoundingClientRect();
+        return r.width >= 2 && r.height >= 2 && !el.closest('[hidden], .visually-hidden');
+      };
       for (const figure of document.querySelectorAll<HTMLElement>('figure.demo')) {
         const top = figure.getBoundingClientRect().top + scrollY;
         const step = Math.round(innerHeight / 3);
@@ -42,18 +65,26 @@ test('at four laptop sizes, scrolling through every demo, no control or readout 
           // ResizeObserver's turn, after the layout: one more frame before the equations are looked at.
           await frame();
           for (const f of clippedHere()) cut.add(f);
+          const screenTop = stuckBottom();
           for (const el of figure.querySelectorAll<HTMLElement>(TARGETS)) {
             const r = el.getBoundingClientRect();
             if (r.width < 2 || r.height < 2 || el.closest('[hidden], .visually-hidden')) continue;
             const x = r.left + r.width / 2;
             const yc = r.top + r.height / 2;
-            if (x < 0 || x >= innerWidth || yc < 0 || yc >= innerHeight) continue;
+            // (A box scrolled sideways shows the rest when scrolled; the clipped check above says that it does.)
+            if (x < 0 || x >= innerWidth) sideways.add(el);
+            // One pixel of slack at the held view's edge, where the point and the edge round differently.
+            if (x < 0 || x >= innerWidth || yc < screenTop + 1 || yc >= innerHeight) continue;
             const hit = document.elementFromPoint(x, yc);
             // Its own text, its label (a radio chip's), or a box it sits in that paints nothing over it.
-            if (!hit || el.contains(hit) || hit.contains(el) || hit.closest('label')?.contains(el)) continue;
+            if (!hit || el.contains(hit) || hit.contains(el) || hit.closest('label')?.contains(el)) {
+              seen.add(el);
+              continue;
+            }
             found.add(describe(el, hit));
           }
         }
+        for (const el of figure.querySelectorAll(TARGETS)) if (shown(el) && !seen.has(el) && !sideways.has(el)) found.add(`${figure.dataset.demo}: ${el.tagName.toLowerCase()} “${el.getAttribute('aria-label') ?? el.textContent?.trim().slice(0, 30)}” never seen uncovered`);
       }
       return { covered: [...found], clipped: [...cut] };
     });
