@@ -2,8 +2,9 @@
 // addresses (base './'), so it works from any sub-folder. `--mode single` builds the one-file
 // version instead (dist-single/quaternions.html). `vite preview` serves a build; `--mode csp` adds
 // the Content-Security-Policy header.
+import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { defineConfig, type Plugin, type PluginOption } from 'vite';
+import { defineConfig, type Plugin, type PluginOption, type Rolldown } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
 import { prerender } from './scripts/prerender.ts';
 
@@ -25,6 +26,42 @@ function singleEntry(): Plugin {
 
 const SINGLE_FILE = 'quaternions.html';
 
+/** Vite writes the bundled packages' licences (three.js's) as JSON here; licences() turns them into LICENSES_FILE. */
+const BUNDLED_LICENSES = 'bundled-licenses.json';
+const LICENSES_FILE = 'licenses.txt';
+
+/**
+ * The notices that must travel with the built site: this project's licence (code MIT, article text CC BY 4.0), each
+ * bundled package's licence as Vite found it in node_modules, and the math font's GUST Font License. Takes Vite's
+ * JSON out of the bundle.
+ */
+function licenceNotices(bundle: Rolldown.OutputBundle): string {
+  const json = bundle[BUNDLED_LICENSES];
+  delete bundle[BUNDLED_LICENSES];
+  const packages = json?.type === 'asset' ? (JSON.parse(String(json.source)) as { name: string; version: string; identifier?: string; text?: string }[]) : [];
+  const read = (file: string): string => readFileSync(resolve(import.meta.dirname, file), 'utf8').trim();
+  return [
+    'Licences of the quaternion explainer and of what it bundles',
+    `== The quaternion explainer (its code: MIT; its article's text: CC BY 4.0)\n\n${read('LICENSE')}`,
+    ...packages.map((p) => `== ${p.name} ${p.version} (${p.identifier ?? 'licence not stated'}), bundled in the scripts\n\n${p.text ?? ''}`),
+    `== QE Math (the math font, qe-math.woff2): a modified subset of Latin Modern Math 1.959 by B. Jackowski, P. Strzelczyk\nand P. Pianowski, under the GUST Font License\n\n${read('src/styles/fonts/GUST-FONT-LICENSE.txt')}`,
+  ].join('\n\n\n');
+}
+
+/** In a folder build, the notices are a file of their own beside the pages (the single file carries them inside). */
+function licences(): Plugin {
+  return {
+    name: 'quaternion-explainer:licences',
+    enforce: 'post',
+    generateBundle: {
+      order: 'post',
+      handler(_options, bundle) {
+        this.emitFile({ type: 'asset', fileName: LICENSES_FILE, source: `${licenceNotices(bundle)}\n` });
+      },
+    },
+  };
+}
+
 /**
  * The one-file version: vite-plugin-singlefile inlines the script and the stylesheet (the math font is
  * inside it as a data URL) into quaternions.html. The build settings stay the ones below, with their
@@ -45,9 +82,12 @@ function singleFile(): PluginOption[] {
         handler(_options, bundle) {
           const page = bundle[SINGLE_FILE];
           if (page?.type !== 'asset' || typeof page.source !== 'string') return;
+          // The licence notices go at the end of the file, in a comment (a comment cannot hold "--").
+          const notices = licenceNotices(bundle).replace(/--/g, '- -');
           const html = page.source
             .replace(/<script type="module" crossorigin>/g, '<script type="module">')
-            .replace(/<style rel="stylesheet" crossorigin>/g, '<style>');
+            .replace(/<style rel="stylesheet" crossorigin>/g, '<style>')
+            .replace(/<\/html>\s*$/, `</html>\n<!--\n${notices}\n-->\n`);
           for (const tag of ['script', 'style']) {
             const opened = html.split(`<${tag}`).length - 1;
             const closed = html.split(`</${tag}`).length - 1;
@@ -127,11 +167,12 @@ export default defineConfig(({ mode }) => {
     publicDir: single ? false : resolve(import.meta.dirname, 'public'),
     // A multi-page site: a missing file is a 404, never index.html (the single-page fallback).
     appType: 'mpa',
-    plugins: [prerender(src), previewHeaders(mode === 'csp'), ...(single ? singleFile() : [])],
+    plugins: [prerender(src), previewHeaders(mode === 'csp'), ...(single ? singleFile() : [licences()])],
     build: {
       outDir,
       emptyOutDir: true,
       target: 'es2022',
+      license: { fileName: BUNDLED_LICENSES },
       assetsInlineLimit: single ? Number.MAX_SAFE_INTEGER : 0,
       cssCodeSplit: !single,
       modulePreload: single ? false : { polyfill: false },

@@ -1,12 +1,13 @@
 // For course pages and offline use: the embed dialog's snippet, the host-page API, the single file
 // from disk, and a sub-folder. Every page under a strict Content-Security-Policy, with no request to
 // other hosts: budgets.spec.ts (the article) and a11y.spec.ts (every other page).
-import { existsSync } from 'node:fs';
+import { existsSync, readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import type { Frame, Page } from '@playwright/test';
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countOnScreen, expect, hexToRgb, projectInTest, settle, SINGLE_FILE, subfolderBase, test, waitForPane } from './fixtures/index.ts';
+import { countOnScreen, DIST, expect, hexToRgb, projectInTest, settle, SINGLE_FILE, subfolderBase, test, waitForPane } from './fixtures/index.ts';
 
 const ORANGE = hexToRgb(LIGHT.output);
 const PREFIX = 'quaternion-explainer:';
@@ -200,6 +201,23 @@ test('the single file opened from disk renders a demo and a slider changes it', 
   await page.goto(`${pathToFileURL(file).href}#demo-rotate-vector`);
   await expect(page.locator('h1')).toHaveText('Quaternions as a rotation operator');
   await waitForPane(page, 'rotate-vector/main');
+});
+
+test('the built site and the single file carry the licences: the project’s, three.js’s and the math font’s', async ({ request }) => {
+  const single = readFileSync(SINGLE_FILE, 'utf8');
+  const notices = single.slice(single.lastIndexOf('<!--'));
+  const served = await request.get('licenses.txt');
+  expect(served.status()).toBe(200);
+  for (const text of [readFileSync(resolve(DIST, 'licenses.txt'), 'utf8'), await served.text(), notices]) {
+    expect(text).toContain('Copyright (c) 2026 The quaternion explainer authors');
+    expect(text).toMatch(/Creative Commons\s+Attribution 4\.0 International/);
+    // three.js's own MIT licence, as its package ships it, and the font's licence, as the repository holds it.
+    expect(text).toMatch(/== three 0\.\d+\.\d+ \(MIT\)[\s\S]*Copyright © 2010-\d{4} three\.js authors/);
+    expect(text).toContain('This is version 1.0, dated 22 June 2009, of the GUST Font License.');
+  }
+  // In the single file, after the page: nothing else may follow the comment.
+  expect(single.trimEnd().endsWith('-->')).toBe(true);
+  expect(single.indexOf('</html>')).toBeLessThan(single.lastIndexOf('<!--'));
 });
 
 test('the site works from a sub-folder of a course site', async ({ page }) => {
