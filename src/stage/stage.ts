@@ -2,9 +2,11 @@
 // pane's element, on demand (only after something changed, at most once per animation frame, and
 // only panes on screen), keeps the canvas aligned while the page scrolls, survives context loss,
 // and exposes a small test hook (window.__quaternionExplainer, see README "Test hook").
-import { OrthographicCamera, PerspectiveCamera, Vector2, Vector3, WebGLRenderer } from 'three';
+import { Vector2, Vector3, WebGLRenderer } from 'three';
 import type { Vec3 } from '../math/index.ts';
 import { OrbitRig } from './orbit.ts';
+import { fitCamera, pictureBox, type PictureBox } from './pane-fit.ts';
+import { layoutLabels, type ScreenBox } from './primitives/label-placement.ts';
 import type { Pane } from './view.ts';
 
 export interface PaneHandle {
@@ -114,21 +116,40 @@ function drawPane(renderer: WebGLRenderer, p: MountedPane, width: number, height
   if (!p.visible) return false;
   const rect = p.element.getBoundingClientRect();
   if (rect.bottom <= 0 || rect.top >= height || rect.right <= 0 || rect.left >= width) return false;
-  if (rect.width < 1 || rect.height < 1) return false;
-  const camera = p.pane.camera;
-  const aspect = rect.width / rect.height;
-  if (camera instanceof PerspectiveCamera && Math.abs(camera.aspect - aspect) > 1e-6) {
-    camera.aspect = aspect;
-    camera.updateProjectionMatrix();
-  } else if (camera instanceof OrthographicCamera) {
-    fitOrthographic(camera, aspect);
-  }
+  const picture = pictureOf(p.element, rect);
+  if (picture.width < 1 || picture.height < 1) return false;
+  const { scene, camera } = p.pane;
+  fitCamera(camera, picture.width / picture.height);
   const bottom = height - rect.bottom;
-  renderer.setViewport(rect.left, bottom, rect.width, rect.height);
-  renderer.setScissor(rect.left, bottom, rect.width, rect.height);
-  renderer.render(p.pane.scene, camera);
+  renderer.setViewport(rect.left, bottom, picture.width, picture.height);
+  renderer.setScissor(rect.left, bottom, picture.width, picture.height);
+  // The labels are laid out with the scene's matrices as the renderer will compute them.
+  scene.updateMatrixWorld();
+  camera.updateMatrixWorld();
+  layoutLabels(scene, camera, renderer, picture.keepOut);
+  renderer.render(scene, camera);
   p.draws++;
   return true;
+}
+
+/** Where a pane's picture goes in its element (rect): below what the page lays over its top (an inset's caption,
+ * a sibling of the pane in its wrapper), clear of anything else laid over it. */
+function pictureOf(element: HTMLElement, rect: DOMRect): PictureBox {
+  const overlays: ScreenBox[] = [];
+  for (const sibling of element.parentElement?.children ?? []) {
+    if (sibling === element) continue;
+    const r = sibling.getBoundingClientRect();
+    if (r.width > 0 && r.height > 0 && r.right > rect.left && r.left < rect.right && r.bottom > rect.top && r.top < rect.bottom)
+      overlays.push({ left: r.left - rect.left, top: r.top - rect.top, right: r.right - rect.left, bottom: r.bottom - rect.top });
+  }
+  return pictureBox(rect.width, rect.height, overlays);
+}
+
+/** The rectangle of the page (CSS pixels from the viewport's top left) a pane's picture is drawn into. */
+function pictureRect(element: HTMLElement): { left: number; top: number; width: number; height: number } {
+  const rect = element.getBoundingClientRect();
+  const picture = pictureOf(element, rect);
+  return { left: rect.left, top: rect.top + picture.top, width: picture.width, height: picture.height };
 }
 
 interface PaneSet {
@@ -258,24 +279,14 @@ function createStage(): Stage | null {
   return api;
 }
 
-/** Orthographic cameras keep their vertical extent and widen or narrow with the element. */
-function fitOrthographic(camera: OrthographicCamera, aspect: number): void {
-  const halfHeight = (camera.top - camera.bottom) / 2;
-  const halfWidth = halfHeight * aspect;
-  const cx = (camera.left + camera.right) / 2;
-  if (Math.abs(camera.right - camera.left - 2 * halfWidth) < 1e-9) return;
-  camera.left = cx - halfWidth;
-  camera.right = cx + halfWidth;
-  camera.updateProjectionMatrix();
-}
-
 /** The test hook: read-only questions about the views, for Playwright (documented in the README). */
 export interface TestHook {
   /** Keys of mounted panes: "<demo>/<pane>". */
   panes(): string[];
   /** Where a world point of a pane's scene lands on the page, in CSS pixels from the viewport's top left. */
   project(key: string, point: Vec3): { x: number; y: number; visible: boolean } | null;
-  /** The pane's camera: matrices (column-major, as three.js stores them) and the element's rect. */
+  /** The pane's camera: matrices (column-major, as three.js stores them) and the rect its picture is drawn into (the
+   * element's, less the strip of a caption across its top). */
   camera(key: string): {
     type: string;
     position: number[];
@@ -301,7 +312,7 @@ function installTestHook(api: Stage, panes: ReadonlyMap<string, MountedPane>, lo
     project(key, point) {
       const p = panes.get(key);
       if (!p) return null;
-      const rect = p.element.getBoundingClientRect();
+      const rect = pictureRect(p.element);
       p.pane.camera.updateMatrixWorld();
       const v = new Vector3(point[0], point[1], point[2]).project(p.pane.camera);
       return {
@@ -315,7 +326,7 @@ function installTestHook(api: Stage, panes: ReadonlyMap<string, MountedPane>, lo
       if (!p) return null;
       const c = p.pane.camera;
       c.updateMatrixWorld();
-      const r = p.element.getBoundingClientRect();
+      const r = pictureRect(p.element);
       return {
         type: c.type,
         position: c.position.toArray(),

@@ -17,7 +17,7 @@ import {
 } from 'three';
 import type { Vec3 } from '../../math/index.ts';
 import { toMatrix4 } from '../../stage/adapter.ts';
-import { AngleArc, Arrow, marker, RotationAxis, textLabel, type Track } from '../../stage/primitives/index.ts';
+import { AngleArc, Arrow, marker, RotationAxis, setLabelAnchor, textLabel, type Track } from '../../stage/primitives/index.ts';
 import { standardScene } from '../../stage/scene.ts';
 import type { DemoView } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
@@ -97,6 +97,7 @@ export function createView({ track, local }: ViewTools): DemoView<AxisAngleMatri
         printed.matrixWorldNeedsUpdate = true;
         // The label sits beside the printed image of the F's top bar, outside the (possibly singular) group.
         printedLabel.position.copy(printedLabelAt.set(0, 0.45, 1.12).applyMatrix4(m4));
+        setLabelAnchor(printedLabel, ...printedLabelAt.set(0, 0.45, 1).applyMatrix4(m4).toArray());
       }
       arc.set(u, F_TIP, (p.angle * Math.PI) / 180);
       const cell = local.get<number>(CELL_KEY) ?? 0;

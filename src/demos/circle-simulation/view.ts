@@ -56,9 +56,10 @@ export function createView({ track }: ViewTools): DemoView<CircleSimulationParam
   const sideCamera = ortho([10, 0, 0], [0, 1, 0], 1, [LAYER.common, LAYER.yAxis, LAYER.zAxis]);
   const topCamera = ortho([0, 10, 0], [0, 0, -1], 1, [LAYER.common, LAYER.xAxis, LAYER.zAxis]);
 
+  // In the paper's view the z axis is seen end on, at the origin: its note sits just below and left of it.
   const towardYou = textLabel(track, 'z points at you', palette.z, 0.13, halo);
-  towardYou.position.set(-1.5, -1.5, 0);
-  towardYou.center.set(0, 0.5);
+  towardYou.center.set(1.04, 1.2);
+  setLabelAnchor(towardYou, 0, 0, 0);
   onLayer(towardYou, LAYER.zTowardYou);
   scene.add(towardYou);
 

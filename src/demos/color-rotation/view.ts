@@ -43,7 +43,7 @@ import {
 } from 'three';
 import { degToRad, type Vec3 } from '../../math/index.ts';
 import { currentPalette, type Palette } from '../../stage/palette.ts';
-import { AngleArc, Arrow, marker, RotationAxis, textLabel, type Track } from '../../stage/primitives/index.ts';
+import { AngleArc, Arrow, marker, RotationAxis, setLabelAnchor, textLabel, type Track } from '../../stage/primitives/index.ts';
 import { flatCamera, standardScene } from '../../stage/scene.ts';
 import type { DemoView, Pane } from '../../stage/view.ts';
 import type { LocalState, ViewTools } from '../contract.ts';
@@ -119,8 +119,10 @@ void main() {
 }
 `;
 
-/** The image pane's layout: two boxes, side by side, in world units (the camera shows ±1.2 vertically). */
-const BOX = { width: 1.45, height: 1.72, centreY: -0.12, centreX: 0.8 };
+/** The image pane's layout: two boxes, side by side, in world units (the camera shows ±0.8 vertically, and ±1.6
+ * across in its 2 : 1 pane; style.css), with room above each for its caption. */
+const BOX = { width: 1.45, height: 1.1, centreY: -0.12, centreX: 0.8 };
+const IMAGE_HALF_HEIGHT = 0.8;
 const MAX_SAMPLES = 144;
 
 function fit(img: RgbaImage, centreX: number): QuadRect {
@@ -170,7 +172,7 @@ interface ImagePane {
 function imagePane(track: Track, palette: Palette): ImagePane {
   const halo = palette.background;
   const scene = new Scene();
-  const camera = flatCamera(1.6, 1.2);
+  const camera = flatCamera(2 * IMAGE_HALF_HEIGHT, IMAGE_HALF_HEIGHT);
   const beforeMaterial = imageMaterial(track, false);
   const afterMaterial = imageMaterial(track, true);
   const quadGeometry = track(new PlaneGeometry(1, 1));
@@ -206,6 +208,8 @@ function imagePane(track: Track, palette: Palette): ImagePane {
       place(afterQuad, afterFrame, afterRect);
       beforeLabel.position.set(-BOX.centreX, beforeRect.top + 0.14, 0.02);
       afterLabel.position.set(BOX.centreX, afterRect.top + 0.14, 0.02);
+      setLabelAnchor(beforeLabel, -BOX.centreX, beforeRect.top, 0.02);
+      setLabelAnchor(afterLabel, BOX.centreX, afterRect.top, 0.02);
     },
     turn(p, o) {
       const m = o.matrix;
@@ -245,7 +249,8 @@ function cubeCorners(track: Track, scene: Scene, palette: Palette): void {
     scene.add(m);
     if (name) {
       const label = textLabel(track, name, palette.text, 0.11, palette.background);
-      label.position.set(c[0] + (c[0] - 0.5) * 0.28, c[1] + (c[1] - 0.5) * 0.28, c[2] + (c[2] - 0.5) * 0.28);
+      label.position.set(c[0] + (c[0] - 0.5) * 0.2, c[1] + (c[1] - 0.5) * 0.2, c[2] + (c[2] - 0.5) * 0.2);
+      setLabelAnchor(label, ...c);
       scene.add(label);
     }
   }
@@ -295,6 +300,15 @@ function colourDots(track: Track, scene: Scene, palette: Palette): (turned: Floa
   };
 }
 
+/** How far the axis u runs from black: out of the cube by 0.45 (1.45 along an edge, 1.85 at most, along the grey
+ * diagonal and near it), so that its head stands clear of the cube but stays in the pane. */
+function axisReach(u: Vec3): number {
+  // Where the ray from black along u leaves the cube [0, 1]³ (at once if u points out of it).
+  let leaves = Infinity;
+  for (const c of u) leaves = Math.min(leaves, c > 1e-9 ? 1 / c : c < -1e-9 ? 0 : Infinity);
+  return Math.min(1.85, Math.max(1.45, leaves + 0.45));
+}
+
 interface CubePane {
   readonly pane: Pane;
   update(p: ColorRotationParams, o: ColorRotationOutputs, img: RgbaImage, samples: readonly Vec3[]): void;
@@ -324,7 +338,7 @@ function cubePane(track: Track): CubePane {
     pane: view.pane('The RGB colour cube with the image’s colours', { name: 'cube' }),
     update(p, o, img, samples) {
       const u = o.unitAxis;
-      axis.set(u, 1.85, 0.6);
+      axis.set(u, axisReach(u), 0.6);
       const turn = colourTurn(p.axis, p.angle, p.order, p.direction);
       showDots(turnColours(turn, Float64Array.from(samples.flat())), samples);
       const c = centreColour(img);

@@ -5,7 +5,7 @@
 // scale viewScale() (the longest of 1, N and 1/N is 1.25 long), with the unit circle.
 import { Scene } from 'three';
 import { currentPalette } from '../../stage/palette.ts';
-import { Arrow, circle, flatAxes, marker, Polyline, textLabel } from '../../stage/primitives/index.ts';
+import { Arrow, circle, flatAxes, marker, Polyline, setLabelAnchor, textLabel } from '../../stage/primitives/index.ts';
 import { flatCamera } from '../../stage/scene.ts';
 import type { DemoView } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
@@ -19,8 +19,10 @@ export function createView({ track }: ViewTools): DemoView<ConjugateNormInverseP
   const planeAxes = flatAxes(track, palette.axis, 1.55, 1.5, { radius: 0.008, headLength: 0.07, headRadius: 0.026 });
   const realLabel = textLabel(track, 'real part', palette.axis, 0.16, halo);
   realLabel.position.set(1.25, -0.14, 0);
+  setLabelAnchor(realLabel, 1.25, 0, 0);
   const upLabel = textLabel(track, 'along û', palette.axis, 0.16, halo);
   upLabel.position.set(0.34, 1.42, 0);
+  setLabelAnchor(upLabel, 0, 1.42, 0);
   const unit = circle(track, palette.neutral, 1, [0, 0, 1], 0.9);
   const normCircle = circle(track, palette.input, 1, [0, 0, 1], 0.45);
   const unitLabel = textLabel(track, 'N = 1', palette.neutral, 0.15, halo);
@@ -38,7 +40,9 @@ export function createView({ track }: ViewTools): DemoView<ConjugateNormInverseP
   const oneLabel = textLabel(track, 'q q⁻¹ = 1', palette.output, 0.17, halo);
   const zeroDot = marker(track, palette.input, 0.05);
   const zeroLabel = textLabel(track, 'q = 0: no inverse', palette.text, 0.2, halo);
-  zeroLabel.position.set(0.05, 0.35, 0);
+  // Just above and to the right of the dot at 0, clear of both axes.
+  zeroLabel.center.set(-0.04, -0.15);
+  setLabelAnchor(zeroLabel, 0, 0, 0);
   scene.add(planeAxes, realLabel, upLabel, unit, unitLabel, normCircle, mirror, conj, q, inv, invSame, invNear, one, oneLabel, zeroDot, zeroLabel);
 
   return {
@@ -49,6 +53,7 @@ export function createView({ track }: ViewTools): DemoView<ConjugateNormInverseP
       const v = o.vectorLength;
       unit.scale.setScalar(k);
       unitLabel.position.set(-0.72 * k, -0.72 * k - 0.09, 0.01);
+      setLabelAnchor(unitLabel, -Math.SQRT1_2 * k, -Math.SQRT1_2 * k, 0.01);
       normCircle.visible = !o.zero && !o.isUnit;
       normCircle.scale.setScalar(Math.max(o.norm * k, 1e-6));
       q.visible = !o.zero;
@@ -71,6 +76,7 @@ export function createView({ track }: ViewTools): DemoView<ConjugateNormInverseP
       oneLabel.visible = o.product !== null;
       one.position.set(k, 0, 0.02);
       oneLabel.position.set(k + 0.1, 0.17, 0.02);
+      setLabelAnchor(oneLabel, k, 0, 0.02);
       zeroDot.visible = o.zero;
       zeroLabel.visible = o.zero;
     },

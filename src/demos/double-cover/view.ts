@@ -6,7 +6,7 @@
 //    the quaternion goes round once from 0° to 720°, and sits at −1 when the object is back at 360°.
 import { Scene } from 'three';
 import { add3, scale3, type Vec3 } from '../../math/index.ts';
-import { Arrow, circle, flatAxes, marker, Rod, RotationAxis, textLabel, Trail } from '../../stage/primitives/index.ts';
+import { Arrow, circle, flatAxes, marker, Rod, RotationAxis, setLabelAnchor, textLabel, Trail } from '../../stage/primitives/index.ts';
 import { flatCamera, standardScene } from '../../stage/scene.ts';
 import type { DemoView } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
@@ -41,6 +41,7 @@ export function createView({ track }: ViewTools): DemoView<DoubleCoverParams, Do
   const zeroTick = new Rod(track, palette.neutral).set([0.9, 0, 0], [1.12, 0, 0]);
   const zeroLabel = textLabel(track, '0°', palette.text, 0.22, halo);
   zeroLabel.position.set(1.2, -0.24, 0);
+  setLabelAnchor(zeroLabel, 1.01, 0, 0);
   const spiral = new Trail(track, palette.output, 400);
   const hand = new Arrow(track, palette.output, { radius: 0.03, headLength: 0.16 });
   dialScene.add(dialCircle, zeroTick, zeroLabel, spiral, hand);
@@ -53,10 +54,13 @@ export function createView({ track }: ViewTools): DemoView<DoubleCoverParams, Do
   const planeAxes = flatAxes(track, palette.neutral, 1.3, 1.3, { radius: 0.01, headLength: 0.08, headRadius: 0.03 });
   const plusOne = textLabel(track, '1', palette.text, 0.22, halo);
   plusOne.position.set(0.84, -0.17, 0);
+  setLabelAnchor(plusOne, 1, 0, 0);
   const minusOne = textLabel(track, '−1', palette.text, 0.22, halo);
   minusOne.position.set(-0.8, -0.17, 0);
+  setLabelAnchor(minusOne, -1, 0, 0);
   const uName = textLabel(track, 'û', palette.text, 0.24, halo);
   uName.position.set(0.16, 0.8, 0);
+  setLabelAnchor(uName, 0, 0.8, 0);
   const qArc = new Trail(track, palette.output, 400);
   const usedMarker = marker(track, palette.output, 0.085);
   const otherMarker = marker(track, palette.neutral, 0.07);
@@ -114,6 +118,8 @@ export function createView({ track }: ViewTools): DemoView<DoubleCoverParams, Do
       for (const l of [labelQ.output, labelQ.neutral, labelMinus.output, labelMinus.neutral]) l.visible = l === usedLabel || l === otherLabel;
       usedLabel.position.set(usedAt[0] * 1.27, usedAt[1] * 1.27, 0);
       otherLabel.position.set(otherAt[0] * 1.27, otherAt[1] * 1.27, 0);
+      setLabelAnchor(usedLabel, ...usedAt);
+      setLabelAnchor(otherLabel, ...otherAt);
     },
   };
 }

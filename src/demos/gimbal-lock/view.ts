@@ -18,7 +18,7 @@ import { degToRad, type Vec3 } from '../../math/index.ts';
 import { toQuaternion, toVector3 } from '../../stage/adapter.ts';
 import { currentScheme } from '../../stage/palette.ts';
 import { Aircraft, aircraftColours } from '../../stage/primitives/aircraft.ts';
-import { circle, RotationAxis, textLabel, type Track } from '../../stage/primitives/index.ts';
+import { circle, RotationAxis, setLabelAnchor, textLabel, type Track } from '../../stage/primitives/index.ts';
 import { standardScene, type StandardSceneOptions } from '../../stage/scene.ts';
 import type { DemoView } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
@@ -148,6 +148,7 @@ export function createView({ track }: ViewTools): DemoView<GimbalLockParams, Gim
       const c = Math.cos(spots[i]!) * r;
       const sn = Math.sin(spots[i]!) * r;
       sprite.position.set(u[0] * c + v[0] * sn, u[1] * c + v[1] * sn, u[2] * c + v[2] * sn);
+      setLabelAnchor(sprite, sprite.position.x, sprite.position.y, sprite.position.z);
       sprite.center.set(0.5, -0.2);
       groups[i]!.add(sprite);
       return sprite;

@@ -4,10 +4,10 @@
 //            circles through ±1 become lines through the centre; the equator stays where it is);
 //  "space":  the 3-sphere projected into space: 1 at the centre, the great circles through 1 and i,
 //            j, k as the three axis lines, the half-turns on the unit sphere, and q and −q.
-import { Color, DoubleSide, Mesh, MeshBasicMaterial, RingGeometry, Scene, type Sprite } from 'three';
+import { Color, DoubleSide, Mesh, MeshBasicMaterial, RingGeometry, Scene, type Sprite, Vector3 } from 'three';
 import type { Vec3 } from '../../math/index.ts';
 import { currentPalette, type Palette } from '../../stage/palette.ts';
-import { Arrow, circle, marker, Polyline, Rod, textLabel, unitSphere, type Track } from '../../stage/primitives/index.ts';
+import { Arrow, circle, marker, Polyline, Rod, setLabelAnchor, textLabel, unitSphere, type Track } from '../../stage/primitives/index.ts';
 import { flatCamera, standardScene } from '../../stage/scene.ts';
 import type { DemoView, Pane } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
@@ -28,15 +28,22 @@ interface PaneView {
   update(o: HypersphereOutputs): void;
 }
 
-/** A way to put labels into one scene: text in a colour at a point, drawn from its `center` (cx, cy). */
+/** A way to put labels into one scene: text in a colour naming a point, drawn beside it from its `center` (cx, cy). */
 function labelsIn(track: Track, scene: Scene, halo: string, height: number) {
   return (text: string, colour: string, at: Vec3, cx = 0.5, cy = 0.5, h = height): Sprite => {
     const l = textLabel(track, text, colour, h, halo);
     l.position.set(at[0], at[1], at[2]);
+    setLabelAnchor(l, ...at);
     l.center.set(cx, cy);
     scene.add(l);
     return l;
   };
+}
+
+/** Puts a label (drawn beside its position by its `center`) at the point it names. */
+function nameAt(label: Sprite, point: { readonly x: number; readonly y: number; readonly z: number }): void {
+  label.position.set(point.x, point.y, point.z);
+  setLabelAnchor(label, point.x, point.y, point.z);
 }
 
 /** A label's place: the point, and which point of the label is at it (its center). */
@@ -57,6 +64,8 @@ interface InsetStyle {
   readonly edge: number;
   /** The ray from −1 runs to q or on to p, whichever is further, but no more than this across (p far out). */
   readonly rayReach: number;
+  /** The words that name q instead of its letter when it is −1 and has no image (in the letter's place). */
+  readonly noImage?: string;
 }
 
 /** What the circle and the sphere insets share: the points ±1 and the names of 1, −1 and û; q on the circle or the
@@ -70,23 +79,36 @@ function projectedPoint(track: Track, scene: Scene, palette: Palette, label: Ret
   scene.add(top, pole);
   const { one, minusOne, u } = style.names;
   label('1', palette.axis, ...one);
-  label('−1', palette.axis, ...minusOne);
+  const minusOneName = label('−1', palette.axis, ...minusOne);
   label('û', palette.output, ...u);
   const ray = new Polyline(track, palette.accent);
   const q = marker(track, palette.output, style.dots.q);
   const p = marker(track, palette.output, style.dots.p);
   const qLabel = label('q', palette.output, [0, 0, 0], -0.3, -0.1, style.labelHeight);
+  const noImage = style.noImage ? label(style.noImage, palette.text, [0, 0, 0], -0.08, -0.1, style.labelHeight * 0.8) : null;
   const pLabel = label('p', palette.output, [0, 0, 0], 0.5, style.pLabelCy, style.labelHeight);
+  // A half-turn has q on the line (or the plane) already: its image p is q itself, named once.
+  const same = label('p = q', palette.output, [0, 0, 0], -0.3, -0.1, style.labelHeight);
   scene.add(ray, q, p);
   return (o: HypersphereOutputs): void => {
     const [su, cr] = o.circlePoint; // (û-part, real part) of q on its great circle
     const along = o.along; // tan(θ/4), null at −1
     q.position.set(...style.at(su, cr));
-    qLabel.position.copy(q.position);
-    p.visible = pLabel.visible = along !== null && Math.abs(along) <= style.edge;
+    nameAt(qLabel, q.position);
+    nameAt(same, q.position);
+    // At q = −1 the words (if any) name both q and −1.
+    if (noImage) nameAt(noImage, q.position);
+    const worded = noImage !== null && along === null;
+    if (noImage) noImage.visible = worded;
+    minusOneName.visible = !worded;
+    const onLine = Math.abs(cr) < 1e-9;
+    same.visible = onLine;
+    qLabel.visible = !worded && !onLine;
+    p.visible = along !== null && Math.abs(along) <= style.edge;
+    pLabel.visible = p.visible && !onLine;
     if (along !== null) {
       p.position.set(...style.at(along, 0));
-      pLabel.position.copy(p.position);
+      nameAt(pLabel, p.position);
       const reach = Math.max(1 + cr, Math.min(1, style.rayReach / Math.max(Math.abs(along), 1e-9)));
       ray.set(style.at(0, -1), style.at(along * reach, -1 + reach));
     }
@@ -105,19 +127,17 @@ function circleInset(track: Track, palette: Palette): PaneView {
   const place = projectedPoint(track, scene, palette, label, {
     at: (a, b) => [a, b, 0],
     dots: { pole: 0.045, q: 0.055, p: 0.045 },
-    names: { one: [[0.06, 1.04, 0], 0, 0], minusOne: [[0.08, -1.04, 0], 0, 1], u: [[1.52, 0.04, 0], 1, 0] },
+    names: { one: [[0.06, 1.04, 0], 0, 0], minusOne: [[-0.08, -1.04, 0], 1, 1], u: [[2.2, 0.04, 0], 1, 0] },
     labelHeight: 0.22,
     pLabelCy: 1.25,
     edge: INSET_EDGE,
     rayReach: 4,
+    noImage: 'q = −1: no image',
   });
-  const note = label('q = −1: no image', palette.text, [0.55, -1.12, 0], 0, 0.5, 0.17);
   return {
-    pane: { name: 'circle', label: '1D: a circle onto a line', scene, camera: flatCamera(1.65, 1.45, { distance: 10, far: 50 }), size: 'inset' },
-    update(o) {
-      place(o);
-      note.visible = o.along === null;
-    },
+    // A caption short enough for one line in a phone's small inset.
+    pane: { name: 'circle', label: '1D: circle → line', scene, camera: flatCamera(1.65, 1.45, { distance: 10, far: 50 }), size: 'inset' },
+    update: place,
   };
 }
 
@@ -149,7 +169,7 @@ function sphereInset(track: Track): PaneView {
     edge: 2.2,
     rayReach: 3,
   });
-  return { pane: view.pane('2D: a sphere onto a plane', { name: 'sphere', size: 'inset' }), update };
+  return { pane: view.pane('2D: sphere → plane', { name: 'sphere', size: 'inset' }), update };
 }
 
 /** The 3-sphere's fixed frame in space: the unit sphere (the half-turns), 1 at the centre, and the great circles
@@ -169,7 +189,7 @@ function spaceFrame(track: Track, scene: Scene, palette: Palette, halo: string):
       const m = marker(track, axisColours[i]!, 0.04);
       m.position.set(u[0] * s, u[1] * s, u[2] * s);
       const l = textLabel(track, s > 0 ? name : `−${name}`, axisColours[i]!, 0.24, halo);
-      l.position.copy(m.position);
+      nameAt(l, m.position);
       l.center.set(-0.2, -0.2);
       scene.add(m, l);
     }
@@ -177,10 +197,12 @@ function spaceFrame(track: Track, scene: Scene, palette: Palette, halo: string):
   const one = marker(track, palette.axis, 0.05);
   const oneLabel = textLabel(track, '1', palette.axis, 0.26, halo);
   oneLabel.center.set(1.3, 1.2);
+  setLabelAnchor(oneLabel, 0, 0, 0);
   scene.add(one, oneLabel);
-  const halfTurns = textLabel(track, 'unit sphere: the half-turns', palette.text, 0.18, halo);
-  halfTurns.position.set(0, -0.72, -0.72);
-  halfTurns.center.set(0.5, 1);
+  // The unit sphere's name, short enough to sit beside it in a phone's small view: below it and to the right.
+  const halfTurns = textLabel(track, 'the half-turns', palette.text, 0.18, halo);
+  nameAt(halfTurns, new Vector3(0.55, -0.45, -0.7).normalize());
+  halfTurns.center.set(-0.05, 1.05);
   scene.add(halfTurns);
 }
 
@@ -213,7 +235,7 @@ function spacePane(track: Track): PaneView {
     mark.visible = label.visible = near;
     if (image && near) {
       mark.position.set(image[0], image[1], image[2]);
-      label.position.copy(mark.position);
+      nameAt(label, mark.position);
     }
     return near;
   };
@@ -242,6 +264,7 @@ function spacePane(track: Track): PaneView {
         const at = side * (EDGE - 0.55);
         edgeFar.position.set(u[0] * at, u[1] * at, u[2] * at);
         edgeInf.position.copy(edgeFar.position);
+        for (const l of [edgeFar, edgeInf]) setLabelAnchor(l, u[0] * at, u[1] * at, u[2] * at);
         if (image === null) edgeArrowBack.set(scaled(u, -(EDGE - 0.45)), scaled(u, -EDGE));
       }
       show(minusMark, minusLabel, o.minusImage, o.minusDistance);

@@ -3,7 +3,7 @@
 // left factor to the right one about the product; and the cycle i → j → k → i through the axis tips.
 import { Color, ConeGeometry, Mesh, MeshBasicMaterial, Quaternion, Sprite, Vector3 } from 'three';
 import type { Vec3 } from '../../math/index.ts';
-import { AngleArc, Arrow, marker, textLabel, type Track } from '../../stage/primitives/index.ts';
+import { AngleArc, Arrow, marker, setLabelAnchor, textLabel, type Track } from '../../stage/primitives/index.ts';
 import { standardScene } from '../../stage/scene.ts';
 import type { DemoView } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
@@ -75,14 +75,14 @@ export function createView({ track }: ViewTools): DemoView<IjkTableParams, IjkTa
       if (a > 0) {
         left.set([0, 0, 0], basis(a, FACTOR_LENGTH));
         leftLabel.position.set(...basis(a, FACTOR_LENGTH + 0.12));
-        leftLabel.position.z += a === b ? 0.16 : 0;
+        setLabelAnchor(leftLabel, ...basis(a, FACTOR_LENGTH));
       }
       right.visible = b > 0;
       rightLabel.visible = b > 0;
       if (b > 0) {
         right.set([0, 0, 0], basis(b, FACTOR_LENGTH));
         rightLabel.position.set(...basis(b, FACTOR_LENGTH + 0.12));
-        rightLabel.position.z -= a === b ? 0.1 : 0;
+        setLabelAnchor(rightLabel, ...basis(b, FACTOR_LENGTH));
       }
       const isVector = o.unit > 0;
       product.visible = isVector;
@@ -92,8 +92,14 @@ export function createView({ track }: ViewTools): DemoView<IjkTableParams, IjkTa
       const label = labels.get(`${a}${b}`)!;
       if (isVector) {
         label.position.set(o.vector[0] * 1.14 + 0.05, o.vector[1] * 1.14 + 0.05, o.vector[2] * 1.14 + (o.vector[2] < 0 ? -0.1 : 0.12));
+        label.center.set(0.5, 0.5);
+        setLabelAnchor(label, ...o.vector);
       } else {
-        label.position.set(0.3, -0.3, -0.25);
+        // A real product has no arrow: its equation sits just above and to the right of the dot at the origin,
+        // between the axes k (up) and j (right and down), whichever factors are drawn.
+        label.position.set(0, 0, 0);
+        label.center.set(-0.08, -0.3);
+        setLabelAnchor(label, 0, 0, 0);
       }
       // The curl: from the left factor to the right one, a quarter turn about the product.
       const mixed = o.cycle === 'forward' || o.cycle === 'backward';

@@ -7,7 +7,7 @@ import { BoxGeometry, BufferGeometry, Color, InstancedMesh, Matrix4, Mesh, MeshB
 import { toQuaternion } from '../../stage/adapter.ts';
 import { currentScheme } from '../../stage/palette.ts';
 import { Aircraft, aircraftColours } from '../../stage/primitives/aircraft.ts';
-import { marker, Polyline, Rod, textLabel, unitSphere } from '../../stage/primitives/index.ts';
+import { marker, Polyline, Rod, setLabelAnchor, textLabel, unitSphere } from '../../stage/primitives/index.ts';
 import { standardScene } from '../../stage/scene.ts';
 import type { DemoView } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
@@ -18,7 +18,8 @@ const CRAFT_SIZE = 0.6;
 const DOT_EVERY = (PATH_POINTS - 1) / 20;
 
 export function createView({ track }: ViewTools): DemoView<InterpolationParams, InterpolationOutputs> {
-  const view = standardScene(track, { eye: [4.2, -2.2, 2.25], axes: { letters: ['x', 'y', 'z'] }, lights: true });
+  // A field of view of 32° (not 30°): the z axis's head and letter stay inside the pane.
+  const view = standardScene(track, { eye: [4.2, -2.2, 2.25], fov: 32, axes: { letters: ['x', 'y', 'z'] }, lights: true });
   const { palette, halo, scene } = view;
   const colour: Record<Method, string> = { slerp: palette.output, nlerp: palette.accent, euler: palette.input };
   scene.add(unitSphere(track, palette.neutral));
@@ -79,6 +80,7 @@ export function createView({ track }: ViewTools): DemoView<InterpolationParams, 
         const nose = noseOf(o, part.m);
         part.mark.position.set(nose[0], nose[1], nose[2]);
         part.label.position.copy(part.mark.position).multiplyScalar(1.04);
+        setLabelAnchor(part.label, ...nose);
         const chosen = p.method === part.m;
         part.mark.scale.setScalar(chosen ? 1.25 : 1);
       }
@@ -86,12 +88,16 @@ export function createView({ track }: ViewTools): DemoView<InterpolationParams, 
       const last = first.length - 3;
       ends[0]!.m.position.set(first[0]!, first[1]!, first[2]);
       ends[1]!.m.position.set(first[last]!, first[last + 1]!, first[last + 2]);
-      for (const e of ends) e.l.position.copy(e.m.position).multiplyScalar(1.08);
+      for (const e of ends) {
+        e.l.position.copy(e.m.position).multiplyScalar(1.08);
+        setLabelAnchor(e.l, e.m.position.x, e.m.position.y, e.m.position.z);
+      }
       longLine.setPoints(o.pathLong);
       longLabel.visible = longLine.visible;
       if (longLine.visible) {
         const mid = Math.floor(o.pathLong.length / 6) * 3;
         longLabel.position.set(o.pathLong[mid]! * 1.1, o.pathLong[mid + 1]! * 1.1, o.pathLong[mid + 2]! * 1.1);
+        setLabelAnchor(longLabel, o.pathLong[mid]!, o.pathLong[mid + 1]!, o.pathLong[mid + 2]!);
       }
       toQuaternion(o.q, craft.quaternion);
     },

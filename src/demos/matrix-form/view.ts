@@ -3,7 +3,7 @@
 // the tip of t2, ending at the tip of w = Q v Q*, which is drawn from the origin as well.
 import { add3, length3, normalize3, scale3, sub3, type Vec3 } from '../../math/index.ts';
 import { currentScheme } from '../../stage/palette.ts';
-import { Arrow, RotationAxis, textLabel } from '../../stage/primitives/index.ts';
+import { Arrow, RotationAxis, setLabelAnchor, textLabel } from '../../stage/primitives/index.ts';
 import { setZoom, standardScene } from '../../stage/scene.ts';
 import type { DemoView } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
@@ -49,6 +49,7 @@ export function createView({ track }: ViewTools): DemoView<MatrixFormParams, Mat
         const away = sub3(mid, centre);
         const push = length3(away) > 1e-6 ? scale3(normalize3(away), 0.2) : ([0, 0, 0.2] as Vec3);
         label.position.set(...add3(mid, push));
+        setLabelAnchor(label, ...mid);
       });
     },
   };

@@ -4,7 +4,7 @@
 // product has a k part, a fourth direction at right angles to the other three; it is drawn at right
 // angles to the (1, i, j) part, and the hypotenuse then ends exactly on the sphere (Pythagoras).
 import { cross, length3, normalize3, scale3, type Vec3 } from '../../math/index.ts';
-import { Arrow, marker, Rod, textLabel, unitSphere } from '../../stage/primitives/index.ts';
+import { Arrow, marker, Rod, setLabelAnchor, textLabel, unitSphere } from '../../stage/primitives/index.ts';
 import { currentPalette } from '../../stage/palette.ts';
 import { standardScene } from '../../stage/scene.ts';
 import type { DemoView } from '../../stage/view.ts';
@@ -31,6 +31,8 @@ export function createView({ track }: ViewTools): DemoView<TripletModulusParams,
   const sphere = unitSphere(track, palette.neutral, 1);
   const sphereLabel = textLabel(track, 'radius |z1| |z2|', palette.neutral, 0.15, halo);
   sphereLabel.position.set(0.8, -0.2, 0.78);
+  // It names the sphere: the point of the sphere just behind it.
+  setLabelAnchor(sphereLabel, ...normalize3([0.8, -0.2, 0.78]));
   sphere.add(sphereLabel);
 
   const product = new Arrow(track, palette.output, { label: 'z1 z2', labelHalo: halo });
@@ -41,6 +43,7 @@ export function createView({ track }: ViewTools): DemoView<TripletModulusParams,
   const hypotenuse = new Rod(track, palette.input, { radius: 0.01, opacity: 0.7 });
   const onSphere = marker(track, palette.input, 0.05);
   const zeroLabel = textLabel(track, 'z1 z2 = 0', palette.text, 0.18, halo);
+  setLabelAnchor(zeroLabel, 0, 0, 0);
   // The negative half of each axis, faint: the product often lands there.
   const tails = [0, 1, 2].map((i) => new Rod(track, palette.neutral, { radius: 0.006, opacity: 0.6 }).set([0, 0, 0], [i === 0 ? -AXIS_LENGTH : 0, i === 1 ? -AXIS_LENGTH : 0, i === 2 ? -AXIS_LENGTH : 0]));
   view.scene.add(...tails, sphere, gap, target, hypotenuse, product, part, kPart, onSphere, zeroLabel);

@@ -1,9 +1,10 @@
 // An arrow from one point to another: a cylinder shaft and a cone head, unlit, with an optional letter beyond
-// its tip (anchored to the tip, so that the label layout keeps it off the head).
+// its tip (anchored to the tip, so that the label layout keeps it off the head). The tip is marked for the label
+// placement, so that no other label covers it.
 import { ConeGeometry, Group, Mesh } from 'three';
 import type { MeshBasicMaterial, Sprite } from 'three';
 import type { Vec3 } from '../../math/index.ts';
-import { setLabelAnchor } from './label-layout.ts';
+import { setLabelAnchor, setTipPoint } from './label-layout.ts';
 import { flatMaterial, placeAlong, unitShaft } from './rod.ts';
 import { textLabel } from './text-label.ts';
 import type { Track } from './track.ts';
@@ -41,6 +42,12 @@ export class Arrow extends Group {
     if (this.label) this.add(this.label);
   }
 
+  /** Shows or hides the arrow's letter (an arrow drawn over another may be named by a label of its own). */
+  showLabel(shown: boolean): this {
+    if (this.label) this.label.visible = shown;
+    return this;
+  }
+
   /** Points the arrow from `from` to `to`; a zero-length arrow is hidden. */
   set(from: Vec3, to: Vec3): this {
     const length = placeAlong(this, from, to);
@@ -49,6 +56,7 @@ export class Arrow extends Group {
     this.shaft.scale.set(1, Math.max(length - headLength, 1e-6), 1);
     this.head.position.set(0, length, 0);
     this.head.scale.set(1, headLength / this.headLength, 1);
+    setTipPoint(this, 0, length, 0);
     if (this.label) {
       this.label.position.set(0, length + 0.16, 0);
       setLabelAnchor(this.label, 0, length, 0);

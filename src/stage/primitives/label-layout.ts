@@ -4,7 +4,7 @@
 // label's onBeforeRender; the functions read the label's matrices and the camera's, and change only the label's scale
 // and this draw's matrix.
 import { Vector3, Vector4 } from 'three';
-import type { Camera, Sprite, WebGLRenderer } from 'three';
+import type { Camera, Object3D, Sprite, WebGLRenderer } from 'three';
 
 /** The least font size, in CSS pixels, a label is drawn at: in a phone's small views a world-sized label would shrink
  * below reading size, so it grows to this instead (views large enough draw it at its world size). */
@@ -16,13 +16,46 @@ const labelViewport = new Vector4();
 const labelAt = new Vector3();
 const anchorAt = new Vector3();
 const labelAnchors = new WeakMap<Sprite, Vector3>();
+const labelBases = new WeakMap<Sprite, { readonly x: number; readonly y: number }>();
+const tipPoints = new WeakMap<Object3D, Vector3>();
+
+/** Records a label's size in world units at its world height (textLabel calls it), so that the pane's placement
+ * pass (label-placement.ts) knows which sprites are labels and how large each is meant to be. */
+export function registerLabel(label: Sprite, baseX: number, baseY: number): void {
+  labelBases.set(label, { x: baseX, y: baseY });
+}
+
+/** A label's size at its world height, or undefined for a sprite that is not a label. */
+export function labelBase(object: Object3D): { readonly x: number; readonly y: number } | undefined {
+  return labelBases.get(object as Sprite);
+}
+
+/** The point a label names (in its parent's space), if it was given one. */
+export function labelAnchor(label: Sprite): Vector3 | undefined {
+  return labelAnchors.get(label);
+}
+
+/** Says where an object's tip is (an arrow's head, in the object's own space): no label may cover it. */
+export function setTipPoint(object: Object3D, x: number, y: number, z: number): void {
+  setPoint(tipPoints, object, x, y, z);
+}
+
+/** Sets an object's point in one of the maps above (made the first time, then reused). */
+function setPoint<K extends Object3D>(points: WeakMap<K, Vector3>, object: K, x: number, y: number, z: number): void {
+  const point = points.get(object);
+  if (point) point.set(x, y, z);
+  else points.set(object, new Vector3(x, y, z));
+}
+
+/** An object's tip (in its own space), if it has one. */
+export function tipPoint(object: Object3D): Vector3 | undefined {
+  return tipPoints.get(object);
+}
 
 /** Says which point (in the label's parent's space) a label names: a label that grows to stay readable moves away
  * from that point so that the gap between its edge and the point stays, and it does not cover what it names. */
 export function setLabelAnchor(label: Sprite, x: number, y: number, z: number): void {
-  const anchor = labelAnchors.get(label);
-  if (anchor) anchor.set(x, y, z);
-  else labelAnchors.set(label, new Vector3(x, y, z));
+  setPoint(labelAnchors, label, x, y, z);
 }
 
 /** Before each draw: the label at its world height, or larger where its font would be under MIN_LABEL_CSS_PX (and

@@ -1,8 +1,10 @@
 // A text label: the text drawn once on a canvas (italic serif, with a halo in the background's colour so that it
 // reads over lines and surfaces), shown as a sprite that faces the camera and is drawn over everything. Its size
-// and place on screen are kept readable before each draw by label-layout.ts.
+// and place on screen are kept readable before each draw by label-layout.ts, and apart from the pane's other labels
+// by label-placement.ts.
 import { CanvasTexture, Sprite, SpriteMaterial, SRGBColorSpace } from 'three';
-import { keepReadable, LABEL_FONT_PX, LABEL_PAD_PX } from './label-layout.ts';
+import { LABEL_FONT_PX, LABEL_PAD_PX, registerLabel } from './label-layout.ts';
+import { placeLabel } from './label-placement.ts';
 import type { Track } from './track.ts';
 
 /** A text label that always faces the camera; `height` is its height in world units (at least MIN_LABEL_CSS_PX on
@@ -34,9 +36,13 @@ export function textLabel(track: Track, text: string, color: string, height = 0.
   texture.colorSpace = SRGBColorSpace;
   const material = track(new SpriteMaterial({ map: texture, depthTest: false, transparent: true }));
   const sprite = new Sprite(material);
+  sprite.name = text;
   sprite.renderOrder = 10;
   const baseX = (height * canvas.width) / canvas.height;
   sprite.scale.set(baseX, height, 1);
-  sprite.onBeforeRender = (renderer, _scene, camera) => keepReadable(sprite, renderer, camera, baseX, height);
+  registerLabel(sprite, baseX, height);
+  // Never culled: a label whose own place is out of view may be brought into it (label-layout.ts).
+  sprite.frustumCulled = false;
+  sprite.onBeforeRender = (renderer, _scene, camera) => placeLabel(sprite, renderer, camera, baseX, height);
   return sprite;
 }
