@@ -147,6 +147,24 @@ test('the 3D view: the canvas is hidden from assistive technology, each view has
   await page.keyboard.press('ArrowLeft');
   const after = await page.evaluate(() => window.__quaternionExplainer!.camera('rotate-vector/main')!.position);
   expect(after).not.toEqual(before);
+  // And with the mouse (src/stage/orbit.ts): a drag to the right by a quarter of the pane's height turns the camera a
+  // quarter turn about the up axis (z), at the same distance and height; Home brings it back.
+  await page.keyboard.press('Home');
+  const home = await page.evaluate(() => window.__quaternionExplainer!.camera('rotate-vector/main')!.position);
+  const box = (await view.boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  for (let i = 1; i <= 5; i++) await page.mouse.move(box.x + box.width / 2 + (i * box.height) / 20, box.y + box.height / 2);
+  await page.mouse.up();
+  const dragged = await page.evaluate(() => window.__quaternionExplainer!.camera('rotate-vector/main')!.position);
+  const azimuth = (p: number[]): number => Math.atan2(p[1]!, p[0]!);
+  expect(Math.hypot(...dragged)).toBeCloseTo(Math.hypot(...home), 6);
+  expect(dragged[2]).toBeCloseTo(home[2]!, 6);
+  const turned = ((azimuth(home) - azimuth(dragged) + 3 * Math.PI) % (2 * Math.PI)) - Math.PI;
+  expect(Math.abs(turned)).toBeCloseTo(Math.PI / 2, 1);
+  await view.focus();
+  await page.keyboard.press('Home');
+  expect(await page.evaluate(() => window.__quaternionExplainer!.camera('rotate-vector/main')!.position)).toEqual(home);
 });
 
 test.describe('phones', () => {
