@@ -1,6 +1,9 @@
 // The article's entry: the text and its equations are already in the HTML; this small script only
-// mounts each demo when it comes near the viewport (three.js and the demo's code load then).
+// mounts each demo when it comes near the viewport (three.js and the demo's code load then), keeps
+// the target of a link into the page at the top while the demos around it mount, and runs the table
+// of contents.
 import { keyboardScrollable } from '../dom/dom.ts';
+import { contents } from './toc.ts';
 
 const figures = [...document.querySelectorAll<HTMLElement>('figure.demo[data-demo]')];
 const search = new URLSearchParams(location.search);
@@ -65,7 +68,81 @@ function watch(): void {
   );
 }
 
-if (document.readyState === 'complete') watch();
-else window.addEventListener('load', watch, { once: true });
+// ---- a jump stays where it lands
+// A link into the page (index.html#demo-<id>, the table of contents, a link to a note) puts its target at
+// the top of the window; then the demos near it mount, and those above it grow from their placeholders.
+// Chromium and Firefox keep the target in place (scroll anchoring); WebKit has none, and the target
+// would slide a screen or two down. So the target is put back at the top on every frame in which it has
+// moved, until the page has been still for a while, or the reader scrolls (their scroll wins).
+const HOLD_QUIET_MS = 1200;
+const HOLD_MAX_MS = 12_000;
+/** The reader's own scrolling; a scroll the page did not cause ends a hold too (see hold). */
+const READER_INPUT = ['wheel', 'touchstart', 'keydown', 'pointerdown'] as const;
+let endHold: (() => void) | null = null;
+let readerMoved = false;
+for (const type of READER_INPUT) {
+  window.addEventListener(type, () => ((readerMoved = true), endHold?.()), { capture: true, passive: true });
+}
+
+/** The element the address's fragment names, if any (a malformed escape in it names none). */
+function jumpTarget(): HTMLElement | null {
+  try {
+    const id = decodeURIComponent(location.hash.slice(1));
+    return id ? document.getElementById(id) : null;
+  } catch {
+    return null;
+  }
+}
+
+function hold(target: HTMLElement): void {
+  endHold?.();
+  // Where a jump puts the target: its scroll-margin below the window's top.
+  const margin = parseFloat(getComputedStyle(target).scrollMarginTop) || 0;
+  const offset = (): number => target.getBoundingClientRect().top - margin;
+  const start = performance.now();
+  let still = start;
+  let y = scrollY;
+  let frame = 0;
+  const end = (): void => {
+    cancelAnimationFrame(frame);
+    endHold = null;
+  };
+  endHold = end;
+  const check = (now: number): void => {
+    const off = offset();
+    const atBottom = scrollY + innerHeight >= document.documentElement.scrollHeight - 1;
+    // The page scrolled, and not with the target (scroll anchoring would have kept it): someone else scrolled.
+    if (scrollY !== y && Math.abs(off) > 1) return end();
+    if (Math.abs(off) > 1 && !(off > 0 && atBottom)) {
+      window.scrollTo(scrollX, scrollY + off);
+      still = now;
+    }
+    y = scrollY;
+    const busy = document.querySelector('figure.demo[aria-busy]') !== null;
+    if ((!busy && now - still > HOLD_QUIET_MS) || now - start > HOLD_MAX_MS) return end();
+    frame = requestAnimationFrame(check);
+  };
+  frame = requestAnimationFrame(check);
+}
+
+/** Holds the target of the address the page opened with (unless the reader has scrolled since), and of every later jump. */
+function holdJumps(): void {
+  const target = jumpTarget();
+  if (target && !readerMoved) hold(target);
+  window.addEventListener('hashchange', () => {
+    const next = jumpTarget();
+    if (next) hold(next);
+  });
+}
+
+contents();
+
+function start(): void {
+  watch();
+  holdJumps();
+}
+
+if (document.readyState === 'complete') start();
+else window.addEventListener('load', start, { once: true });
 
 export {};

@@ -1,7 +1,11 @@
 // Constants of the errata demo: the items it shows, what Table 1 prints, and §4's worked example.
+// The items' names, and which erratum of the article each belongs to, are in src/demos/errata/notes.ts,
+// the one list of the errata the page notes.
 import type { Triplet, Vec3 } from '../../math/index.ts';
+import type { DemoCardId } from './notes.ts';
 
-export const ITEMS = ['eq1', 'term1', 'term2', 'term3', 'final', 'table1', 'closure', 'triple', 'example', 'table3'] as const;
+/** The cards, in the panel's order. */
+export const ITEMS = ['eq1', 'term1', 'term2', 'term3', 'final', 'table1', 'closure', 'triple', 'example', 'table3'] as const satisfies readonly DemoCardId[];
 export type ItemId = (typeof ITEMS)[number];
 
 /**
@@ -10,7 +14,7 @@ export type ItemId = (typeof ITEMS)[number];
  * whatever the reader sets, so they are not counted (Table 1's card tries the reader's triplets on the
  * law of moduli, which is not the misprint).
  */
-export const LIVE_ITEMS = ['eq1', 'term1', 'term2', 'term3', 'final', 'closure', 'triple'] as const;
+export const LIVE_ITEMS = ['eq1', 'term1', 'term2', 'term3', 'final', 'closure', 'triple'] as const satisfies readonly ItemId[];
 
 /** Table 1's triplets, z1 = 1 + 2i + 6j and z2 = −4 + 3i + 7j. */
 export const PAPER_Z1: Triplet = [1, 2, 6];

@@ -36,26 +36,15 @@ import { num, texNum, texVec, vecWords } from '../common/format.ts';
 import { printedMatrix4 } from '../common/eq1.ts';
 import { paperFormMatrix } from '../common/paper-matrix.ts';
 
-import { EXAMPLE_AXIS, EXAMPLE_TURN_DEG, EXAMPLE_V, LIVE_ITEMS, PAPER_Z1, PAPER_Z2 } from './data.ts';
+import { DEMO_CARD_NAMES } from './notes.ts';
+import { EXAMPLE_AXIS, EXAMPLE_TURN_DEG, EXAMPLE_V, ITEMS, LIVE_ITEMS, PAPER_Z1, PAPER_Z2 } from './data.ts';
 
 const params = [
   param.choice({
     name: 'show',
     label: 'Show',
     default: 'all',
-    options: [
-      { value: 'all', label: 'Every erratum' },
-      { value: 'eq1', label: 'Eq. 1, the third row' },
-      { value: 'term1', label: '§5, the matrix of v(2q₀² − 1)' },
-      { value: 'term2', label: '§5, the matrix of 2(q⃗·v)q⃗' },
-      { value: 'term3', label: '§5, the label of the third matrix' },
-      { value: 'final', label: '§5, the final matrix, first row' },
-      { value: 'table1', label: 'Table 1, the arithmetic' },
-      { value: 'closure', label: '§3, “closed under multiplication”' },
-      { value: 'triple', label: '§3, the real part of Q p⃗ R' },
-      { value: 'example', label: '§4, the worked example' },
-      { value: 'table3', label: '§6, “the Simulation Algorithm of Table 1”' },
-    ],
+    options: [{ value: 'all', label: 'All of them' }, ...ITEMS.map((id) => ({ value: id, label: DEMO_CARD_NAMES[id] }))],
     help: 'All the misprinted formulas, or one of them.',
   }),
   param.axis({

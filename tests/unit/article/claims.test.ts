@@ -97,6 +97,49 @@ const fromEulerDeg = (yaw: number, pitch: number, roll: number): Quat => fromEul
 const wrap = (d: number): number => ((((d + 180) % 360) + 360) % 360) - 180;
 
 const CLAIMS: Record<string, Claim[]> = {
+  'What this page is': [
+    {
+      says: 'The imaginary units multiply as i^2 = j^2 = k^2 = ijk = -1 (§2.1).',
+      check: () => {
+        const [i, j, k]: [Quat, Quat, Quat] = [Qof(0, 1), Qof(0, 0, 1), Qof(0, 0, 0, 1)];
+        for (const unit of [i, j, k]) close(multiply(unit, unit), [-1, 0, 0, 0]);
+        close(multiply(multiply(i, j), k), [-1, 0, 0, 0]);
+      },
+    },
+    {
+      says: 'Their order matters: ij = k but ji = -k.',
+      check: () => {
+        close(multiply(Qof(0, 1), Qof(0, 0, 1)), [0, 0, 0, 1]);
+        close(multiply(Qof(0, 0, 1), Qof(0, 1)), [0, 0, 0, -1]);
+      },
+    },
+    {
+      says: 'A unit quaternion Q turns a vector v by the sandwich w = Q\\,v\\,Q^{*}, where the conjugate Q^{*} is Q with its imaginary parts negated (§4).',
+      check: () =>
+        fc.assert(
+          fc.property(unitQuatArb, vecArb, (q, v) => {
+            close(conjugate(q), [q[0], -q[1], -q[2], -q[3]], 0);
+            const w = multiply(multiply(q, pure(v)), conjugate(q));
+            // A turn: the product is a vector again, of the same length, and it is the turn's matrix times v.
+            expect(Math.abs(w[0])).toBeLessThan(1e-12);
+            expect(length3(vec(w))).toBeCloseTo(length3(v), 12);
+            close(vec(w), multiplyMat3Vec3(toMatrix3(q), v), 1e-12);
+            expect(determinant3(toMatrix3(q))).toBeCloseTo(1, 12);
+          }),
+        ),
+    },
+    {
+      says: 'It turns by twice its own angle: to turn by \\theta about the axis \\hat u, take the half angle, Q = \\cos\\tfrac{\\theta}{2} + \\hat u\\sin\\tfrac{\\theta}{2} (§4).',
+      check: () =>
+        fc.assert(
+          fc.property(axisArb, angleArb, vecArb, (u, t, v) => {
+            const half = R(t) / 2;
+            const q: Quat = [Math.cos(half), u[0] * Math.sin(half), u[1] * Math.sin(half), u[2] * Math.sin(half)];
+            close(sandwich(q, v), multiplyMat3Vec3(axisAngleMatrix(u, R(t)), v), 1e-11);
+          }),
+        ),
+    },
+  ],
   '§1': [
     {
       says: "About the z axis by an angle \\beta: x' = x\\cos\\beta - y\\sin\\beta, y' = x\\sin\\beta + y\\cos\\beta, z' = z.",

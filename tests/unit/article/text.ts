@@ -1,5 +1,5 @@
 // The article's source as one string a reader's sentence can be found in: src/index.html with its
-// includes expanded (as the build does), tags removed, the TeX delimiters \( \) dropped, entities
+// includes expanded and its errata notes filled in (as the build does), tags removed, the TeX delimiters \( \) dropped, entities
 // decoded and white space folded, so that "the product is -20 - 5i - 17j" quotes
 // "The product is \(-20 - 5i - 17j\)" as written. Display equations stay, fenced by \[ \], so that
 // a check can tell prose and inline maths from them.
