@@ -19,7 +19,12 @@ function singleEntry(): Plugin {
     name: 'quaternion-explainer:single-entry',
     transformIndexHtml: {
       order: 'pre',
-      handler: (html) => html.replace('./pages/article.ts', './pages/single.ts').replace(/\s*<link rel="preload"[^>]*as="font"[^>]*>/, ''),
+      handler: (html) =>
+        html
+          .replace('./pages/article.ts', './pages/single.ts')
+          .replace(/\s*<link rel="preload"[^>]*as="font"[^>]*>/, '')
+          // The single file carries its notices in a comment at its end, not in a file beside it.
+          .replace(/<a href="\.\/licenses\.txt" data-licences>licenses\.txt<\/a>/, 'a comment at the end of this file (view its source)'),
     },
   };
 }

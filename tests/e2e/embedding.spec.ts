@@ -215,6 +215,9 @@ test('the built site and the single file carry the licences: the project’s, th
     expect(text).toMatch(/== three 0\.\d+\.\d+ \(MIT\)[\s\S]*Copyright © 2010-\d{4} three\.js authors/);
     expect(text).toContain('This is version 1.0, dated 22 June 2009, of the GUST Font License.');
   }
+  // The article's footer says so: a link to the file in a folder build, the comment in the single file.
+  expect(readFileSync(resolve(DIST, 'index.html'), 'utf8')).toMatch(/CC BY 4\.0<\/a>[\s\S]*<a href="\.\/licenses\.txt" data-licences>/);
+  expect(single).toContain('whose notices are in a comment at the end of this file (view its source)');
   // In the single file, after the page: nothing else may follow the comment.
   expect(single.trimEnd().endsWith('-->')).toBe(true);
   expect(single.indexOf('</html>')).toBeLessThan(single.lastIndexOf('<!--'));
