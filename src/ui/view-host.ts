@@ -2,7 +2,7 @@
 // "turn with touch" switch, the notices for no WebGL and for a lost context, and a rebuild when
 // the colour scheme changes. Loads three.js (with the stage) only when a demo needs it.
 import type { AnyDemo, AnyParams, LocalState, Outputs, ViewTools } from '../demos/contract.ts';
-import type { DemoView } from '../stage/view.ts';
+import type { DemoView, Pane } from '../stage/view.ts';
 import { h, prefersReducedMotion } from '../dom/dom.ts';
 import type { Notify } from './notices.ts';
 
@@ -92,20 +92,26 @@ function mountView(box: HTMLElement, demo: AnyDemo, local: LocalState, notify: N
   function attach(v: DemoView<AnyParams, Outputs>): { element: HTMLElement; handle: ReturnType<NonNullable<typeof stage>['addPane']>; label: string }[] {
     panesBox.replaceChildren();
     panesBox.dataset.panes = String(v.panes.length);
-    return v.panes.map((pane) => {
-      const element = h('div', {
-        class: `pane pane--${pane.size ?? 'main'}`,
-        'data-pane': pane.name,
-        role: 'img',
-        'aria-roledescription': '3D view',
-      });
-      const caption = pane.size === 'inset' ? h('span', { class: 'pane-caption', 'aria-hidden': 'true' }, pane.label) : null;
-      const wrap = h('div', { class: `pane-wrap pane-wrap--${pane.size ?? 'main'}` }, element, caption);
-      panesBox.append(wrap);
+    // The lead pane, the first main one, is the picture a phone may hold at the top of the screen while the other
+    // panes scroll under it (phone-layout.css). The stage draws its panes in the order they were added, a later one
+    // over an earlier where they overlap: the lead is added last.
+    const lead = v.panes.find((pane) => pane.size !== 'inset');
+    const placed = v.panes.map((pane) => ({ pane, element: placePane(pane, pane === lead) }));
+    const drawOrder = [...placed.filter((p) => p.pane !== lead), ...placed.filter((p) => p.pane === lead)];
+    return drawOrder.map(({ pane, element }) => {
       const handle = stage!.addPane(`${demo.id}/${pane.name}`, element, pane);
       handle.setTouchEngaged(touchEngaged);
       return { element, handle, label: pane.label };
     });
+  }
+
+  /** A pane's element, in its wrapper (with an inset's caption) at the end of the panes box. */
+  function placePane(pane: Pane, isLead: boolean): HTMLElement {
+    const size = pane.size ?? 'main';
+    const element = h('div', { class: `pane pane--${size}`, 'data-pane': pane.name, role: 'img', 'aria-roledescription': '3D view' });
+    const caption = size === 'inset' ? h('span', { class: 'pane-caption', 'aria-hidden': 'true' }, pane.label) : null;
+    panesBox.append(h('div', { class: `pane-wrap pane-wrap--${size}${isLead ? ' pane-wrap--lead' : ''}` }, element, caption));
+    return element;
   }
 
   function apply(params: Readonly<AnyParams>, outputs: Readonly<Outputs>, words: string): void {

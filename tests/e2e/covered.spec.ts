@@ -3,10 +3,10 @@
 // sizes, the article is scrolled through every demo in steps of a third of the window, and at each step every
 // control and readout line on screen must be the top element at its own centre, and no equation on screen may be cut
 // off without a sign that it scrolls (issue 20, point 2: clippedFormulas in fixtures/tex.ts). On a phone's screen
-// (360×780) a view of one pane stays at the top while its controls scroll under it, as a page's header would (issue
-// 20, point 4): what is under a view held there (or being pushed off by the end of its demo) counts as scrolled off,
-// that view takes at most 45% of the screen, nothing else may be covered, and every control must have been seen
-// uncovered at some step.
+// (360×780) a view stays at the top while its controls scroll under it, as a page's header would (issue 20, point 4:
+// a view of one pane whole, a view of several its panes or its lead pane): what is under a view held there (or being
+// pushed off by the end of its demo) counts as scrolled off, what is held takes at most 45% of the screen, nothing
+// else may be covered, and every control must have been seen uncovered at some step.
 import { expect, installFormulaCheck, mountAll, test } from './fixtures/index.ts';
 
 const SIZES = [
@@ -37,10 +37,11 @@ test('at four laptop sizes and a phone\'s, scrolling through every demo, no cont
         const by = hit.closest('figure.demo .demo-view') ? 'the 3D view' : `${hit.tagName.toLowerCase()}.${hit.className}`;
         return `${demo}: ${el.tagName.toLowerCase()} “${name}” under ${by}`;
       };
-      /** The bottom of a view held at the top of the screen, or pushed off it (0 if none is): the screen starts below it. */
+      /** The bottom of a view (or of its panes) held at the top of the screen, or pushed off it (0 if none is): the
+       * screen starts below it. */
       const stuckBottom = (): number => {
         let bottom = 0;
-        for (const view of document.querySelectorAll<HTMLElement>('.demo-view')) {
+        for (const view of document.querySelectorAll<HTMLElement>('.demo-view, .demo-panes, .pane-wrap--lead')) {
           const r = view.getBoundingClientRect();
           // (Beside the controls, on a wide screen, a view covers nothing under it: it is in a column of its own.)
           if (getComputedStyle(view).position !== 'sticky' || r.top > 1 || r.bottom <= 0 || r.width < innerWidth * 0.75) continue;

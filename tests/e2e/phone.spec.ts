@@ -2,9 +2,10 @@
 // run as under a finger): on demos with every kind of slider row, a vertical swipe that starts on a slider scrolls
 // the page and changes no parameter, a sideways drag changes the value, every control is a 44-pixel target, and the
 // angle's − and + hit a chosen degree where a finger on the track moves it by a few degrees a pixel. One embed page a
-// demo, shared by all its checks. (That a view held at the top never covers a control is in covered.spec.ts.)
+// demo, shared by all its checks. In the article, each view of several panes keeps a pane in sight, drawn, while the
+// reader is at its first slider. (That a view held at the top never covers a control is in covered.spec.ts.)
 import type { CDPSession, Locator, Page } from '@playwright/test';
-import { expect, settle, test } from './fixtures/index.ts';
+import { colourDistance, expect, pixel, settle, shotOf, test, type Image } from './fixtures/index.ts';
 
 test.use({ viewport: { width: 360, height: 780 }, hasTouch: true, isMobile: true, deviceScaleFactor: 1 });
 
@@ -154,8 +155,8 @@ test('at 360×780 with touch, rotate-vector: every slider; the angle has a track
 });
 
 // One slider of each control in demos that have other kinds of rows and views: a quaternion's rows, a number with a
-// Play button and a choice, steps of 0.5, two views (not held at the top), the wide layout. Every slider is the same
-// code (src/ui/controls.ts); what differs from demo to demo is the layout around it.
+// Play button and a choice, steps of 0.5, views of two and three panes (held together at the top), the wide layout.
+// Every slider is the same code (src/ui/controls.ts); what differs from demo to demo is the layout around it.
 const OTHERS = ['hamilton-product', 'interpolation', 'triplet-modulus', 'gimbal-lock', 'hypersphere'];
 test(`at 360×780 with touch, ${OTHERS.join(', ')}: a vertical swipe on a slider of each control scrolls and changes nothing, a sideways drag changes it, 44 px targets`, async ({ page }) => {
   test.setTimeout(120_000);
@@ -165,4 +166,111 @@ test(`at 360×780 with touch, ${OTHERS.join(', ')}: a vertical swipe on a slider
     await trySliders(page, cdp, id, false);
   }
   await cdp.detach();
+});
+
+type Box = { x: number; y: number; width: number; height: number };
+type InSight = { name: string; box: Box; under: number };
+
+/**
+ * The panes of a demo wholly on screen and the top element at their centre, with their boxes, and how much of
+ * other panes of the demo lies under each (in px²: they scroll under a pane held at the top).
+ */
+function panesInSight(page: Page, id: string): Promise<InSight[]> {
+  return page.evaluate((id) => {
+    const panes = [...document.querySelectorAll<HTMLElement>(`figure.demo[data-demo="${id}"] .pane`)].map((el) => ({ el, r: el.getBoundingClientRect() }));
+    return panes.flatMap(({ el, r }) => {
+      const inside = r.width > 0 && r.top >= 0 && r.left >= 0 && r.bottom <= innerHeight && r.right <= innerWidth;
+      const mine = (x: number, y: number): boolean => {
+        const hit = document.elementFromPoint(x, y);
+        return !!hit && el.parentElement!.contains(hit);
+      };
+      if (!inside || !mine(r.left + r.width / 2, r.top + r.height / 2)) return [];
+      // Where another pane overlaps it with this one on top.
+      let under = 0;
+      for (const o of panes) {
+        const [top, bottom, left, right] = [Math.max(o.r.top, r.top), Math.min(o.r.bottom, r.bottom), Math.max(o.r.left, r.left), Math.min(o.r.right, r.right)];
+        if (o.el !== el && bottom > top && right > left && mine((left + right) / 2, (top + bottom) / 2)) under += (bottom - top) * (right - left);
+      }
+      return [{ name: el.dataset.pane!, box: { x: r.left, y: r.top, width: r.width, height: r.height }, under }];
+    });
+  }, id);
+}
+
+/**
+ * How much is drawn in a box on screen: its pixels' distances from its background (its commonest colour), in whole
+ * pixels' worth, a sum that a line's antialiasing spreads but keeps.
+ */
+async function drawnIn(page: Page, box: Box): Promise<number> {
+  const { img } = await shotOf(page, box);
+  const counts = new Map<string, number>();
+  for (let y = 0; y < img.height; y += 2) for (let x = 0; x < img.width; x += 2) {
+    const key = pixel(img, x, y).join();
+    counts.set(key, (counts.get(key) ?? 0) + 1);
+  }
+  const background = [...counts].reduce((a, b) => (b[1] > a[1] ? b : a))[0].split(',').map(Number);
+  let ink = 0;
+  for (let y = 3; y < img.height - 3; y++) for (let x = 3; x < img.width - 3; x++) ink += Math.min(colourDistance(pixel(img, x, y), background), 255) / 255;
+  return Math.round(ink);
+}
+
+/** The share of pixels that differ between two shots of one box. */
+function differing(a: Image, b: Image): number {
+  let n = 0;
+  for (let y = 0; y < a.height; y++) for (let x = 0; x < a.width; x++) if (colourDistance(pixel(a, x, y), pixel(b, x, y)) > 40) n++;
+  return n / (a.width * a.height);
+}
+
+/** Scrolls the page to `y` and gives the demo's panes in sight there. */
+async function at(page: Page, id: string, y: number): Promise<InSight[]> {
+  await page.evaluate((y) => scrollTo(0, y), y);
+  await settle(page);
+  return panesInSight(page, id);
+}
+
+// Issue 20, point 4: the views of several panes are too tall to be held whole at the top of a phone's screen. With
+// the demo's first slider in the middle of the screen, a pane of its view must be wholly on screen and uncovered,
+// showing what it showed at the top of the demo; on the way there, where another pane scrolls under one held at the
+// top (the stage draws both), the held one looks as it does when nothing is under it.
+const SEVERAL_PANES = ['double-cover', 'gimbal-lock', 'composition', 'hypersphere', 'circle-simulation', 'color-rotation'];
+test(`at 360×780, in the article, ${SEVERAL_PANES.join(', ')}: at the first slider, a pane of the view is in sight and drawn`, async ({ page }) => {
+  test.setTimeout(90_000);
+  await page.goto('index.html');
+  for (const id of SEVERAL_PANES) {
+    // Brought into view, it mounts (and so may demos around it): then its top is brought to the screen's top again.
+    const figure = page.locator(`figure.demo[data-demo="${id}"]`);
+    await figure.evaluate((f) => f.scrollIntoView());
+    await page.waitForFunction((id) => window.__quaternionExplainer?.panes().some((k) => k.startsWith(`${id}/`)), id);
+    await settle(page);
+    const top = await figure.evaluate((f) => {
+      f.scrollIntoView();
+      return scrollY;
+    });
+    await settle(page);
+    const atTop = new Map<string, number>();
+    for (const p of await panesInSight(page, id)) atTop.set(p.name, await drawnIn(page, p.box));
+    const end = await figure.evaluate((f) => {
+      const slider = [...f.querySelectorAll<HTMLInputElement>('input[type="range"]')].find((r) => r.offsetParent !== null)!;
+      const r = slider.getBoundingClientRect();
+      return scrollY + r.top + r.height / 2 - innerHeight / 2;
+    });
+    let most: { y: number; name: string; under: number } | null = null;
+    for (let y = top + 40; y < end; y += 40) for (const p of await at(page, id, y)) if (p.under > (most?.under ?? 0)) most = { y, name: p.name, under: p.under };
+
+    const inSight = await at(page, id, end);
+    expect(inSight.map((p) => p.name), `${id}: panes in sight with the first slider mid-screen`).not.toEqual([]);
+    for (const p of inSight) {
+      const drawn = await drawnIn(page, p.box);
+      const before = atTop.get(p.name);
+      expect(drawn, `${id}/${p.name}: drawn`).toBeGreaterThan(100);
+      if (before) expect(Math.abs(drawn - before) / before, `${id}/${p.name}: as at the top (${before}, now ${drawn})`).toBeLessThan(0.2);
+    }
+    if (!most) continue;
+    const held = inSight.find((p) => p.name === most.name);
+    expect(held, `${id}/${most.name}: held from where a pane was under it to the first slider`).toBeDefined();
+    const alone = (await shotOf(page, held!.box)).img;
+    const then = (await at(page, id, most.y)).find((p) => p.name === most.name)!;
+    expect(then.box, `${id}/${most.name}: held in the same place`).toEqual(held!.box);
+    const over = (await shotOf(page, then.box)).img;
+    expect(differing(over, alone), `${id}/${most.name}: with a pane under it, drawn as without`).toBeLessThan(0.01);
+  }
 });
