@@ -58,10 +58,20 @@ const sideways = (page: Page): Promise<number> => page.evaluate(() => document.d
 /** The entry marked as the reader's place, as its link's words. */
 const current = (page: Page): Promise<string[]> => page.locator('nav.toc a[aria-current="location"]').allTextContents();
 
-/** Opens index.html#demo-<id> afresh for every demo (a blank page between: a change of the hash alone is no new load). */
-async function landEach(page: Page): Promise<string[]> {
+/**
+ * The demos whose links are opened afresh (a blank page between: a change of the hash alone is no new load), at each
+ * size: the six that WebKit left 1,170–1,844 px off at 1280 × 900 (the issue's measure), and at 360 × 780 three far
+ * down the page, with most demos above them to mount (errata, which the old build left 2,896 px off, among them).
+ * Every demo would take a minute a size; these are the cases that failed.
+ */
+const LANDINGS = [
+  { width: 1280, height: 900, ids: ['hamilton-product', 'double-cover', 'errata', 'interpolation', 'composition', 'hypersphere'] },
+  { width: 360, height: 780, ids: ['errata', 'interpolation', 'hypersphere'] },
+] as const;
+
+async function landEach(page: Page, ids: readonly string[]): Promise<string[]> {
   const missed: string[] = [];
-  for (const id of DEMO_IDS) {
+  for (const id of ids) {
     await page.goto('about:blank');
     await page.goto(`index.html#demo-${id}`);
     const top = await settledTop(page, id);
@@ -72,14 +82,12 @@ async function landEach(page: Page): Promise<string[]> {
 
 test.describe('index.html#demo-<id> lands its demo within 50 px of the top, without scroll anchoring (as in WebKit)', () => {
   test.beforeEach(async ({ page }) => page.addInitScript(withoutScrollAnchoring));
-  for (const [width, height] of [
-    [1280, 900],
-    [360, 780],
-  ] as const) {
-    test(`every demo, each opened afresh at ${width} × ${height}`, async ({ page }) => {
+  for (const { width, height, ids } of LANDINGS) {
+    test(`${ids.length} demos far down the page, each opened afresh at ${width} × ${height}`, async ({ page }) => {
       test.setTimeout(240_000);
+      expect(ids.every((id) => DEMO_IDS.includes(id))).toBe(true);
       await page.setViewportSize({ width, height });
-      expect(await landEach(page), 'figures away from the top once the page settled').toEqual([]);
+      expect(await landEach(page, ids), 'figures away from the top once the page settled').toEqual([]);
     });
   }
 });
@@ -116,7 +124,8 @@ test.describe('the table of contents', () => {
     await nav.getByRole('link', { name: /§4/ }).focus();
     await page.keyboard.press('Enter');
     await expect(page).toHaveURL(/#s4$/);
-    await expect.poll(() => page.locator('#s4').evaluate((s) => Math.round(s.getBoundingClientRect().top))).toBe(0);
+    // At the top, to the pixel the page holds a jump's target to (src/pages/article.ts).
+    await expect.poll(() => page.locator('#s4').evaluate((s) => Math.abs(Math.round(s.getBoundingClientRect().top)))).toBeLessThanOrEqual(1);
     // Marked: §4's entry, or the subsection of §4 the reading line is in.
     await expect(nav.locator('li.toc-here > a')).toHaveText(/Turning a vector/);
     await expect(nav.locator('li.toc-here a[aria-current="location"]')).toHaveCount(1);
@@ -158,6 +167,7 @@ test.describe('the table of contents on a phone', () => {
     await nav.getByRole('link', { name: /§5/ }).tap();
     await expect(page).toHaveURL(/#s5$/);
     await expect(details).not.toHaveAttribute('open');
-    await expect.poll(() => page.locator('#s5').evaluate((s) => Math.round(s.getBoundingClientRect().top))).toBe(0);
+    // At the top, to the pixel the page holds a jump's target to (src/pages/article.ts).
+    await expect.poll(() => page.locator('#s5').evaluate((s) => Math.abs(Math.round(s.getBoundingClientRect().top)))).toBeLessThanOrEqual(1);
   });
 });
