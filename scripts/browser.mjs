@@ -1,4 +1,5 @@
-// Finds a Chromium for the browser tests, and says which flags it needs here.
+// Finds a Chromium for the browser tests, and says which flags it needs here; and the other engines
+// of the smoke suite (tests/engines): Firefox, WebKitGTK's WebDriver and MiniBrowser, and Xvfb.
 // Order: $CHROMIUM_PATH, Playwright's own cache, then the usual system names; a headless shell
 // (Chromium without its browser UI, which Playwright itself uses for headless runs) before a full
 // Chromium. Measured here (six page loads, 2 cores): the full Chromium spends 32 s of CPU, 8 of them
@@ -64,4 +65,30 @@ export function findChromium({ full = false } = {}) {
   ];
   for (const [path, source, shell] of candidates) if (existsSync(path)) return { path, source, shell };
   return null;
+}
+
+/** The Debian packages of the smoke suite's engines (ensure-browser.mjs installs the missing ones as root). */
+export const ENGINE_PACKAGES = { firefox: 'firefox-esr', webkitDriver: 'webkit2gtk-driver', miniBrowser: 'webkit2gtk-driver', xvfb: 'xvfb' };
+
+/** WebKitGTK's MiniBrowser, in the library's folder (libwebkit2gtk-4.1, which webkit2gtk-driver brings, or 6.0). */
+function miniBrowsers() {
+  return ['/usr/lib', '/usr/lib64', '/usr/libexec'].flatMap((lib) => {
+    if (!existsSync(lib)) return [];
+    const arch = readdirSync(lib).filter((d) => /-linux-gnu$/.test(d));
+    return ['', ...arch].flatMap((a) => ['webkit2gtk-4.1', 'webkitgtk-6.0', 'webkit2gtk-4.0'].map((v) => join(lib, a, v, 'MiniBrowser')));
+  });
+}
+
+/**
+ * Where each engine of the smoke suite is, or null: { firefox, webkitDriver, miniBrowser, xvfb }. $FIREFOX_PATH,
+ * $WEBKIT_DRIVER_PATH and $MINIBROWSER_PATH come first.
+ */
+export function findEngines() {
+  const first = (paths) => paths.find((p) => p && existsSync(p)) ?? null;
+  return {
+    firefox: first([process.env.FIREFOX_PATH, '/usr/bin/firefox-esr', '/usr/bin/firefox', '/usr/lib/firefox-esr/firefox-esr', '/usr/lib/firefox/firefox']),
+    webkitDriver: first([process.env.WEBKIT_DRIVER_PATH, '/usr/bin/WebKitWebDriver', '/usr/libexec/webkit2gtk-4.1/WebKitWebDriver']),
+    miniBrowser: first([process.env.MINIBROWSER_PATH, ...miniBrowsers()]),
+    xvfb: first(['/usr/bin/Xvfb', '/usr/X11R6/bin/Xvfb']),
+  };
 }

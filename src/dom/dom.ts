@@ -93,11 +93,15 @@ function markHiddenSides(box: HTMLElement): void {
 /**
  * Makes a box that scrolls sideways (a wide equation) reachable from the keyboard, and visibly so: it takes a tab
  * stop only while its content is wider than it is, and says which side hides more (markHiddenSides). Checked when the
- * box is resized or scrolled and when anything inside it changes (a live equation typeset anew), in the
+ * box is resized or scrolled and when anything inside it changes (a live equation typeset anew), just after the
  * ResizeObserver's turn, without forcing a layout. While it scrolls it is a group named by `label`.
  */
 export function keyboardScrollable<T extends HTMLElement>(el: T, label = 'Wide formula: scroll sideways'): T {
-  overflowWatcher ??= new ResizeObserver((entries) => {
+  // The boxes are measured in a task just after the observer's turn, not in it: there WebKit lays the page out again
+  // for a read of scrollWidth, and a section it had skipped (content-visibility) laid out then ends the turn with an
+  // uncaught "ResizeObserver loop completed with undelivered notifications" (a link to a demo, in WebKitGTK 2.50).
+  // The task still runs before the next frame.
+  overflowWatcher ??= new ResizeObserver((entries) => setTimeout(() => {
     for (const entry of entries) {
       const box = entry.target as HTMLElement;
       // A box off screen in a section the browser skips (content-visibility: auto) is reported with no size: keep
@@ -112,7 +116,7 @@ export function keyboardScrollable<T extends HTMLElement>(el: T, label = 'Wide f
         box.removeAttribute('tabindex');
       }
     }
-  });
+  }));
   // Observing again makes the ResizeObserver report the box once more, on the next frame.
   contentWatcher ??= new MutationObserver((records) => {
     const boxes = new Set<Element>();

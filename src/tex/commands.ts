@@ -88,10 +88,15 @@ const WITH_ARGUMENTS: Readonly<Record<string, Command>> = {
   texttt: (p) => el('mtext', [p.rawGroup()], { class: 'tex-tt' }),
   tag, // the equation's number, which its page sets beside a display equation
   frac,
-  tfrac: (p) => el('mstyle', [frac(p)], { displaystyle: 'false', scriptlevel: '1' }), // as in a line of text
-  dfrac: (p) => el('mstyle', [frac(p)], { displaystyle: 'true', scriptlevel: '0' }), // as in a display
+  // As in a line of text: not in display style, the fraction itself sets its parts a script's size down (a
+  // scriptlevel of 1 besides shrank them twice, to half size); the class sizes them where the browser has no
+  // math-depth (WebKit: the equations' CSS).
+  tfrac: (p) => el('mstyle', [frac(p)], { displaystyle: 'false', class: 'tex-tfrac' }),
+  dfrac: (p) => el('mstyle', [frac(p)], { displaystyle: 'true', scriptlevel: '0', class: 'tex-dfrac' }), // as in a display
   sqrt: (p) => el('msqrt', [p.argument()]), // the square root only: no \sqrt[3]
-  vec: (p) => accent(p, el('mo', ['→'], { stretchy: 'false', class: 'tex-vec' })),
+  // No operator spacing around the arrow (WebKit gave it a relation's, 8 px wider), and its CSS lets it overhang
+  // its letter as TeX's accent does, so the arrow does not widen the letter.
+  vec: (p) => accent(p, el('mo', ['→'], { stretchy: 'false', lspace: '0', rspace: '0', class: 'tex-vec' })),
   hat: (p) => accent(p, el('mo', ['^'], { stretchy: 'false', class: 'tex-hat' })),
   bar: overline,
   overline,

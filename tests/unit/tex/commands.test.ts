@@ -17,7 +17,7 @@ describe('tex → MathML', () => {
     expect(body('\\mathit{mat}')).toBe('mi[mathvariant=normal]("𝑚𝑎𝑡")');
     expect(body('\\mathit{h}')).toBe('mi("ℎ")');
     expect(body('\\texttt{GL\\_MODELVIEW}')).toBe('mtext[class=tex-tt]("GL_MODELVIEW")');
-    expect(body('-\\tfrac12')).toBe('mo[form=prefix]("−") mstyle[displaystyle=false scriptlevel=1](mfrac(mn("1") mn("2")))');
+    expect(body('-\\tfrac12')).toBe('mo[form=prefix]("−") mstyle[displaystyle=false class=tex-tfrac](mfrac(mn("1") mn("2")))');
   });
 
   it('\\underbrace puts its label under a stretched brace; \\tag gives the number, not a node', () => {
@@ -31,9 +31,9 @@ describe('tex → MathML', () => {
 
   it('fractions, roots, accents, functions and text', () => {
     expect(body('\\frac{a}{b}')).toBe('mfrac(mi("a") mi("b"))');
-    expect(body('\\tfrac{\\theta}{2}')).toBe('mstyle[displaystyle=false scriptlevel=1](mfrac(mi("θ") mn("2")))');
+    expect(body('\\tfrac{\\theta}{2}')).toBe('mstyle[displaystyle=false class=tex-tfrac](mfrac(mi("θ") mn("2")))');
     expect(body('\\sqrt{2}')).toBe('msqrt(mn("2"))');
-    expect(body('\\vec v')).toBe('mover[accent=true](mi("v") mo[stretchy=false class=tex-vec]("→"))');
+    expect(body('\\vec v')).toBe('mover[accent=true](mi("v") mo[stretchy=false lspace=0 rspace=0 class=tex-vec]("→"))');
     expect(body('\\hat u')).toBe('mover[accent=true](mi("u") mo[stretchy=false class=tex-hat]("^"))');
     expect(body('\\cos\\theta')).toBe('mrow(mi[mathvariant=normal]("cos") mo[rspace=0.1667em]("\u2061")) mi("θ")');
     expect(body('\\sin(x)')).toBe('mrow(mi[mathvariant=normal]("sin") mo("\u2061")) mo[stretchy=false]("(") mi("x") mo[stretchy=false](")")');

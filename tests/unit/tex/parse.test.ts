@@ -50,7 +50,7 @@ describe('tex → MathML', () => {
 
   it('reads an argument one digit at a time, and leaves the rest of the number where it was', () => {
     expect(body('\\frac123')).toBe('mfrac(mn("1") mn("2")) mn("3")');
-    expect(body('\\vec12.5^2')).toBe('mover[accent=true](mn("1") mo[stretchy=false class=tex-vec]("→")) msup(mn("2.5") mn("2"))');
+    expect(body('\\vec12.5^2')).toBe('mover[accent=true](mn("1") mo[stretchy=false lspace=0 rspace=0 class=tex-vec]("→")) msup(mn("2.5") mn("2"))');
     expect(body('x^12')).toBe('msup(mi("x") mn("1")) mn("2")');
   });
 
