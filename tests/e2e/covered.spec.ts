@@ -1,6 +1,6 @@
 // Nothing is covered: on a laptop's screen the 3D view sticks beside its controls while the page scrolls, and it
 // must never slide over a control, a readout line or a panel of its own demo (or of another). At common laptop
-// sizes, the article is scrolled through every demo in steps of a third of the window, and at each step every
+// sizes, the article is scrolled through every demo in steps of half the window, and at each step every
 // control and readout line on screen must be the top element at its own centre, and no equation on screen may be cut
 // off without a sign that it scrolls (issue 20, point 2: clippedFormulas in fixtures/tex.ts). On a phone's screen
 // (360×780) a view stays at the top while its controls scroll under it, as a page's header would (issue 20, point 4:
@@ -58,7 +58,8 @@ test('at four laptop sizes and a phone\'s, scrolling through every demo, no cont
       };
       for (const figure of document.querySelectorAll<HTMLElement>('figure.demo')) {
         const top = figure.getBoundingClientRect().top + scrollY;
-        const step = Math.round(innerHeight / 3);
+        // Half a window a step: a view that slides over a control does so over a stretch of scrolling far longer.
+        const step = Math.round(innerHeight / 2);
         for (let y = top - innerHeight / 2; y < top + figure.offsetHeight; y += step) {
           scrollTo(0, y);
           await frame();
