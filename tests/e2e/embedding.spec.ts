@@ -216,7 +216,7 @@ test('the built site and the single file carry the licences: the project’s, th
     expect(text).toContain('This is version 1.0, dated 22 June 2009, of the GUST Font License.');
   }
   // The article's footer says so: a link to the file in a folder build, the comment in the single file.
-  expect(readFileSync(resolve(DIST, 'index.html'), 'utf8')).toMatch(/CC BY 4\.0<\/a>[\s\S]*<a href="\.\/licenses\.txt" data-licences>/);
+  expect(readFileSync(resolve(DIST, 'index.html'), 'utf8')).toMatch(/\(CC BY 4\.0\)[\s\S]*<a href="\.\/licenses\.txt" data-licences>/);
   expect(single).toContain('whose notices are in a comment at the end of this file (view its source)');
   // In the single file, after the page: nothing else may follow the comment.
   expect(single.trimEnd().endsWith('-->')).toBe(true);
