@@ -5,7 +5,7 @@ import doubleCover from '../demos/double-cover/index.ts';
 import { field, taskOf } from './check.ts';
 import { choices, defineQuestion, defineSetDemo } from './define.ts';
 import type { QuestionDef } from './types.ts';
-import { BASIS, UNIT_NAMES, asQuat, asVector, clean, hiding, m, ROTATION_MATCH, texDeg, texN, texPure, texQ, texV, within, wordsQ, wordsV } from './words.ts';
+import { BASIS, UNIT_NAMES, asQuat, asVector, clean, hiding, m, ROTATION_MATCH, signed, texDeg, texN, texPure, texQ, texV, within, wordsQ, wordsV } from './words.ts';
 
 const I: Vec3 = [1, 0, 0];
 const J: Vec3 = [0, 1, 0];
@@ -38,7 +38,7 @@ const jAboutI = defineQuestion({
       right: `Right: j turns by 2α = ${2 * alpha}° about i, to ${wordsV(w)}.`,
       solution: [
         `Q = \\cos ${texDeg(alpha)} + i\\sin ${texDeg(alpha)},\\quad Q\\,v\\,Q^{*}\\ \\text{turns by}\\ \\theta = 2\\alpha = ${texDeg(2 * alpha)}`,
-        `w = \\cos\\theta\\;j + \\sin\\theta\\;(i\\times j) = ${texN(Math.cos(degToRad(2 * alpha)))}\\,j + ${texN(Math.sin(degToRad(2 * alpha)))}\\,k = ${texV(w)}`,
+        `w = \\cos\\theta\\;j + \\sin\\theta\\;(i\\times j) = ${texN(Math.cos(degToRad(2 * alpha)))}\\,j + ${signed(texN(Math.sin(degToRad(2 * alpha))))}\\,k = ${texV(w)}`,
       ],
     };
   },
