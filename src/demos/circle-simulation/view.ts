@@ -56,10 +56,12 @@ export function createView({ track }: ViewTools): DemoView<CircleSimulationParam
   const sideCamera = ortho([10, 0, 0], [0, 1, 0], 1, [LAYER.common, LAYER.yAxis, LAYER.zAxis]);
   const topCamera = ortho([0, 10, 0], [0, 0, -1], 1, [LAYER.common, LAYER.xAxis, LAYER.zAxis]);
 
-  // In the paper's view the z axis is seen end on, at the origin: its note sits just below and left of it.
+  // In the paper's view the z axis is seen end on, at the origin. Its note sits below and left of the unit circle,
+  // where no circle of the simulation can pass (they all stay inside it).
   const towardYou = textLabel(track, 'z points at you', palette.z, 0.13, halo);
-  towardYou.center.set(1.04, 1.2);
-  setLabelAnchor(towardYou, 0, 0, 0);
+  towardYou.center.set(1, 1);
+  towardYou.position.set(-0.55, -1, 0);
+  setLabelAnchor(towardYou, -0.55, -1, 0);
   onLayer(towardYou, LAYER.zTowardYou);
   scene.add(towardYou);
 
