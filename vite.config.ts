@@ -150,6 +150,10 @@ export const DEMO_PARTS: Readonly<Record<string, string>> = {
   'gimbal-lock': 'beyond', interpolation: 'beyond', composition: 'beyond', hypersphere: 'beyond',
 };
 const DEMO_FILE = /[\\/]src[\\/]demos[\\/]([a-z-]+)[\\/]([\w.-]+)$/;
+const QUESTION_PART = /[\\/]src[\\/]questions[\\/](s[1-7])\.ts$/;
+const QUESTION_PROGRESS = /[\\/]src[\\/](ui[\\/]progress|questions[\\/]seed|pages[\\/]progress-summary)\.ts$/;
+// Not src/questions/index.ts, which imports every part at once (the embed and instructors' pages use it).
+const QUESTION_CODE = /[\\/]src[\\/](questions[\\/](?!index\.)[\w-]+|ui[\\/]question[\w-]*|pages[\\/]questions-page)\.(ts|css)$/;
 const DEMO_GROUPS = [
   {
     name: (id: string): string | null => {
@@ -157,6 +161,18 @@ const DEMO_GROUPS = [
       const part = m ? DEMO_PARTS[m[1]!] : undefined;
       if (!m || !part) return null;
       return `${m[2] === 'view.ts' ? 'views' : 'demos'}-${part}`;
+    },
+    includeDependenciesRecursively: false,
+  },
+  {
+    // The questions' code apart from the demos', so that each is measured against its own budget: each part's
+    // questions (questions-s1 …), the code they share with the page's question UI (questions), and the reader's
+    // progress, which the article's contents show from the start (questions-progress).
+    name: (id: string): string | null => {
+      const part = QUESTION_PART.exec(id);
+      if (part) return `questions-${part[1]!}`;
+      if (QUESTION_PROGRESS.test(id)) return 'questions-progress';
+      return QUESTION_CODE.test(id) ? 'questions' : null;
     },
     includeDependenciesRecursively: false,
   },

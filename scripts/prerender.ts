@@ -3,6 +3,8 @@
 // fills the errata from their one source (src/demos/errata/notes.ts):
 //   <aside class="erratum" data-erratum="eq5"></aside>   the note on eq. 5, where it stands in the text
 //   <ol class="errata-list"></ol>                         the list of them all, each linking to its note
+// puts a block for its questions (src/questions) after each demo that has some, for the article's script to fill:
+//   <section class="questions" data-questions-for="<demo>" data-section="s4" data-questions="<id> <id>">
 // writes the table of contents from the article's own headings where the page asks for it:
 //   <!-- contents -->   (each h3 without an id gets one, for the contents to link to)
 // and typesets TeX as MathML with the site's own typesetter (src/tex/index.ts, the one the live
@@ -11,7 +13,8 @@
 //   with its \tag{n} number beside it). Inside TeX, write &lt; &gt; &amp; for < > &.
 import { readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
-import type { Plugin } from 'vite';
+import { runnerImport, type Plugin } from 'vite';
+import type { QuestionDef } from '../src/questions/types.ts';
 import { ERRATA, type Erratum } from '../src/demos/errata/notes.ts';
 import { LIVE_ITEMS } from '../src/demos/errata/data.ts';
 import { parseTex, toMarkup } from '../src/tex/index.ts';
@@ -66,6 +69,34 @@ function fillErrata(html: string): string {
   return filled.replace(ERRATA_LIST_MARK, `<ol class="errata-list">\n    ${items.join('\n    ')}\n  </ol>`);
 }
 
+const DEMO_FIGURE = /<figure class="demo" id="demo-([\w-]+)"[\s\S]*?<\/figure>(?!\s*<section class="questions")/g;
+
+/**
+ * The questions' definitions. They import the demos' models, whose views and panels load by import() with their
+ * styles: this config's bundler cannot take those, so they are read through Vite's module runner, which runs only
+ * what is imported at once.
+ */
+export async function loadQuestions(srcRoot: string): Promise<readonly QuestionDef[]> {
+  const { module } = await runnerImport<{ QUESTIONS: readonly QuestionDef[] }>(resolve(srcRoot, 'questions/index.ts'), { configFile: false, logLevel: 'warn' });
+  return module.QUESTIONS;
+}
+
+/** After each demo figure whose demo has questions, the block they load into (its heading and a note until then). */
+export function addQuestionBlocks(html: string, questions: readonly QuestionDef[]): string {
+  return html.replace(DEMO_FIGURE, (figure, demo: string) => {
+    const qs = questions.filter((q) => q.demo === demo);
+    if (qs.length === 0) return figure;
+    const sections = [...new Set(qs.map((q) => q.section))];
+    if (sections.length !== 1) throw new Error(`prerender: the questions on ${demo} belong to several parts (${sections.join(', ')})`);
+    const count = qs.length === 1 ? 'One question' : `${qs.length} questions`;
+    return `${figure}
+  <section class="questions" data-questions-for="${demo}" data-section="${sections[0]}" data-questions="${qs.map((q) => q.id).join(' ')}" aria-labelledby="questions-${demo}-title demo-${demo}-title" aria-busy="true">
+    <h3 class="questions-heading" id="questions-${demo}-title">Questions on this demo</h3>
+    <p class="questions-loading">${count} on this demo, with your own numbers: they load as you reach them.</p>
+  </section>`;
+  });
+}
+
 const CONTENTS_MARK = '<!-- contents -->';
 const HEADING = /<section id="([\w-]+)"|<(h[23])\b([^>]*)>([\s\S]*?)<\/\2>/g;
 
@@ -99,7 +130,7 @@ function headings(html: string): { html: string; entries: Entry[] } {
       section = sectionId;
       return m;
     }
-    if (!section) return m;
+    if (!section || attrs.includes('class="questions-heading"')) return m;
     if (tag === 'h2') {
       entries.push({ href: `#${section}`, text: entryText(inner), subs: [] });
       return m;
@@ -170,14 +201,16 @@ export function typesetTex(html: string): string {
 
 export function prerender(srcRoot: string): Plugin {
   let watched: string[] = [];
+  let questions: Promise<readonly QuestionDef[]> | null = null;
   return {
     name: 'quaternion-explainer:prerender',
     transformIndexHtml: {
       order: 'pre',
-      handler(html) {
+      async handler(html) {
         const { html: expanded, files } = expandIncludes(html, srcRoot);
         watched = files;
-        return typesetTex(addContents(expanded));
+        questions ??= loadQuestions(srcRoot);
+        return typesetTex(addContents(addQuestionBlocks(expanded, await questions)));
       },
     },
     configureServer(server) {

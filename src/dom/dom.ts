@@ -90,6 +90,21 @@ function markHiddenSides(box: HTMLElement): void {
   else delete box.dataset.more;
 }
 
+/** Gives a box made by keyboardScrollable its tab stop (and name) if its content runs past it now, or takes the stop
+ * away; marks its hidden sides. Measuring a box in a section the browser skips lays that section out. */
+export function measureScrollable(box: HTMLElement): void {
+  const label = scrollBoxes.get(box);
+  if (label === undefined) return;
+  markHiddenSides(box);
+  if (box.scrollWidth > box.clientWidth + 1) {
+    box.tabIndex = 0;
+    if (!box.hasAttribute('role')) box.setAttribute('role', 'group');
+    if (!box.hasAttribute('aria-label')) box.setAttribute('aria-label', label);
+  } else {
+    box.removeAttribute('tabindex');
+  }
+}
+
 /**
  * Makes a box that scrolls sideways (a wide equation) reachable from the keyboard, and visibly so: it takes a tab
  * stop only while its content is wider than it is, and says which side hides more (markHiddenSides). Checked when the
@@ -107,14 +122,7 @@ export function keyboardScrollable<T extends HTMLElement>(el: T, label = 'Wide f
       // A box off screen in a section the browser skips (content-visibility: auto) is reported with no size: keep
       // what it was found to be when last laid out (a tool that measures it lays it out and finds it overflowing).
       if (entry.contentRect.width === 0 && entry.contentRect.height === 0) continue;
-      markHiddenSides(box);
-      if (box.scrollWidth > box.clientWidth + 1) {
-        box.tabIndex = 0;
-        if (!box.hasAttribute('role')) box.setAttribute('role', 'group');
-        if (!box.hasAttribute('aria-label')) box.setAttribute('aria-label', scrollBoxes.get(box)!);
-      } else {
-        box.removeAttribute('tabindex');
-      }
+      measureScrollable(box);
     }
   }));
   // Observing again makes the ResizeObserver report the box once more, on the next frame.

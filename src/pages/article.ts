@@ -1,11 +1,14 @@
 // The article's entry: the text and its equations are already in the HTML; this small script only
-// mounts each demo when it comes near the viewport (three.js and the demo's code load then), keeps
+// mounts each demo when it comes near the viewport (three.js and the demo's code load then), fills the
+// questions under it (their part's code loads then, src/pages/questions-page.ts), keeps
 // the target of a link into the page at the top while the demos around it mount, and runs the table
 // of contents.
-import { keyboardScrollable } from '../dom/dom.ts';
+import { keyboardScrollable, measureScrollable } from '../dom/dom.ts';
+import { progressSummary } from './progress-summary.ts';
 import { contents } from './toc.ts';
 
 const figures = [...document.querySelectorAll<HTMLElement>('figure.demo[data-demo]')];
+const questionBlocks = [...document.querySelectorAll<HTMLElement>('section.questions[data-questions-for]')];
 const search = new URLSearchParams(location.search);
 
 function mount(figure: HTMLElement): void {
@@ -24,13 +27,43 @@ function mount(figure: HTMLElement): void {
     .finally(() => figure.removeAttribute('aria-busy'));
 }
 
-// Wide display equations scroll in their own box; such a box takes a tab stop while it overflows.
-if ('ResizeObserver' in window) for (const eq of document.querySelectorAll<HTMLElement>('.eq')) keyboardScrollable(eq);
+/** Fills a block of questions (and mounts the demo it drives, if that has not started). */
+function fillQuestions(block: HTMLElement): void {
+  if (block.dataset.mountStarted) return;
+  block.dataset.mountStarted = 'true';
+  const figure = document.getElementById(`demo-${block.dataset.questionsFor ?? ''}`);
+  if (figure) mount(figure);
+  import('./questions-page.ts')
+    .then(({ fillQuestionBlock }) => fillQuestionBlock(block))
+    .catch((err: unknown) => {
+      const p = document.createElement('p');
+      p.className = 'notice notice-warn';
+      p.textContent = `These questions could not be loaded: ${err instanceof Error ? err.message : String(err)}`;
+      block.append(p);
+      block.removeAttribute('aria-busy');
+    });
+}
+
+/** A figure or a block of questions: each starts when it nears the viewport. */
+function start(element: HTMLElement): void {
+  if (element.matches('section.questions')) fillQuestions(element);
+  else mount(element);
+}
+
+// Wide display equations scroll in their own box; such a box takes a tab stop while it overflows. A box in a section
+// the browser has not laid out yet (content-visibility) is measured once the page is idle, so that every box that
+// scrolls has its tab stop from the start, not only once the reader reaches it.
+const equations = 'ResizeObserver' in window ? [...document.querySelectorAll<HTMLElement>('.eq')] : [];
+for (const eq of equations) keyboardScrollable(eq);
+function measureEquations(): void {
+  for (const eq of equations) measureScrollable(eq);
+}
 
 /** Starts watching once the page has loaded, so that the text paints before any demo's code runs. */
 function watch(): void {
+  const watched = [...figures, ...questionBlocks];
   if (!('IntersectionObserver' in window)) {
-    for (const f of figures) mount(f);
+    for (const f of watched) start(f);
     return;
   }
   const observer = new IntersectionObserver(
@@ -38,23 +71,23 @@ function watch(): void {
       for (const entry of entries) {
         if (!entry.isIntersecting) continue;
         observer.unobserve(entry.target);
-        mount(entry.target as HTMLElement);
+        start(entry.target as HTMLElement);
       }
     },
     { rootMargin: '400px 0px' },
   );
-  for (const f of figures) observer.observe(f);
+  for (const f of watched) observer.observe(f);
   // A figure passed while the page was busy (mounting another demo) may never be seen
   // intersecting; on the next quiet frame, mount whatever is within a screen of the viewport. (A jump
   // to a link far down mounts the demos there, not every demo above them.)
   let scheduled = false;
   const catchUp = (): void => {
     scheduled = false;
-    for (const f of figures) {
+    for (const f of watched) {
       const r = f.getBoundingClientRect();
       if (f.dataset.mountStarted || r.top > innerHeight + 400 || r.bottom < -innerHeight - 400) continue;
       observer.unobserve(f);
-      mount(f);
+      start(f);
     }
   };
   window.addEventListener(
@@ -136,13 +169,16 @@ function holdJumps(): void {
 }
 
 contents();
+progressSummary();
 
-function start(): void {
+function begin(): void {
   watch();
   holdJumps();
+  if ('requestIdleCallback' in window) requestIdleCallback(measureEquations, { timeout: 2000 });
+  else setTimeout(measureEquations, 200);
 }
 
-if (document.readyState === 'complete') start();
-else window.addEventListener('load', start, { once: true });
+if (document.readyState === 'complete') begin();
+else window.addEventListener('load', begin, { once: true });
 
 export {};

@@ -3,6 +3,9 @@
 //   frame → host: ready { demo, params, outputs }   (once, when the demo has loaded)
 //                 state { demo, params, outputs }   (after every change, at most once a frame; and in reply to get/set)
 //                 error { demo, errors: { <param>: <why> }, message }   (in reply to a set with invalid values)
+//                 answer { demo, question, correct, attempts, answer, seed }   (with questions: after each checked answer)
+//   With questions (embed.html?question=<id> or ?questions=<part>), ready names them (question: <id>, or
+//   questions: [<id>, …]) and every state carries questions: { <id>: { seed, attempts, correct, answered } }.
 //   host → frame: get {}                 → state
 //                 set { params: {…} }    → state, or error (and nothing changes)
 // Replies echo the request's `id` when it has one. With ?parentOrigin=<origin>, messages from any
@@ -10,11 +13,19 @@
 // the sender's origin only, and unsolicited ones (ready, state) to the last host that wrote, or to
 // any parent before one has (they say only what the reader can see). Malformed messages are ignored.
 import type { MountedDemo } from '../ui/demo-api.ts';
+import type { AnswerReport, QuestionState } from '../ui/question.ts';
+
+/** The questions of an embed page with questions, as its API reports them. */
+export interface QuestionsApi {
+  readonly ids: readonly string[];
+  states(): Record<string, QuestionState>;
+  onAnswer(listener: (report: AnswerReport) => void): () => void;
+}
 
 export const PROTOCOL = 'quaternion-explainer';
 export const PROTOCOL_VERSION = 1;
 
-type Verb = 'ready' | 'state' | 'error';
+type Verb = 'ready' | 'state' | 'error' | 'answer';
 
 /** Reads ?parentOrigin: a valid http(s) origin, or null (and a notice) when absent or malformed. */
 export function readParentOrigin(search: URLSearchParams): { origin: string | null; problem: string | null } {
@@ -45,7 +56,7 @@ function isArrayish(v: unknown): boolean {
   return Array.isArray(v) || ArrayBuffer.isView(v);
 }
 
-export function attachEmbedApi(demo: MountedDemo, parentOrigin: string | null, target: Window = window.parent): () => void {
+export function attachEmbedApi(demo: MountedDemo, parentOrigin: string | null, target: Window = window.parent, questions?: QuestionsApi): () => void {
   if (target === window) return () => {};
   let lastHostOrigin: string | null = null;
 
@@ -54,7 +65,12 @@ export function attachEmbedApi(demo: MountedDemo, parentOrigin: string | null, t
     if (origin === 'invalid') return;
     target.postMessage({ type: `${PROTOCOL}:${verb}`, version: PROTOCOL_VERSION, demo: demo.id, ...body }, origin);
   }
-  const snapshot = (): Record<string, unknown> => ({ params: plain(demo.params()), outputs: plain(demo.outputs()) });
+  const snapshot = (): Record<string, unknown> => ({
+    params: plain(demo.params()),
+    outputs: plain(demo.outputs()),
+    ...(questions ? { questions: questions.states() } : {}),
+  });
+  const naming = (): Record<string, unknown> => (!questions ? {} : questions.ids.length === 1 ? { question: questions.ids[0] } : { questions: [...questions.ids] });
 
   function onMessage(event: MessageEvent): void {
     if (event.source !== target) return;
@@ -85,9 +101,11 @@ export function attachEmbedApi(demo: MountedDemo, parentOrigin: string | null, t
   const unsubscribe = demo.subscribe((source) => {
     if (source !== 'host') post('state', snapshot(), null);
   });
-  post('ready', snapshot(), null);
+  const stopAnswers = questions?.onAnswer((r) => post('answer', { ...r }, null));
+  post('ready', { ...naming(), ...snapshot() }, null);
   return () => {
     window.removeEventListener('message', onMessage);
     unsubscribe();
+    stopAnswers?.();
   };
 }

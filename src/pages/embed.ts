@@ -1,4 +1,5 @@
-// The embed page: one demo alone, filling its frame (embed.html?demo=<id>&<param>=<value>…).
+// The embed page: one demo alone, filling its frame (embed.html?demo=<id>&<param>=<value>…), or questions under
+// their demos (embed.html?question=<id> or ?questions=<part>, src/pages/embed-questions.ts).
 // An unknown or missing id lists the demos there are, as links.
 import { h } from '../dom/dom.ts';
 import { attachEmbedApi, readParentOrigin } from './embed-api.ts';
@@ -28,12 +29,15 @@ async function listDemos(message: string): Promise<void> {
   document.title = 'Demos — Quaternions as rotations';
 }
 
-if (isDemoId(id)) {
+if (search.has('question') || search.has('questions')) {
+  void import('./embed-questions.ts').then(({ embedQuestions }) => embedQuestions(main, search));
+} else if (isDemoId(id)) {
   const figure = h('figure', { class: 'demo', id: `demo-${id}`, 'data-demo': id });
   main.replaceChildren(figure);
   const parent = readParentOrigin(search);
   void mountById(figure, id, { mode: 'embed', search }).then((demo) => {
     document.title = `${demo.title} — Quaternions as rotations`;
+    main.setAttribute('aria-label', demo.title);
     if (parent.problem) figure.append(h('p', { class: 'notice notice-warn' }, parent.problem));
     attachEmbedApi(demo, parent.origin);
   });

@@ -11,12 +11,27 @@ import { writeUrlParams } from '../params/url.ts';
 import { urlPrefix } from '../ui/links.ts';
 
 const mounted = new Map<string, { demo: MountedDemo; container: HTMLElement; options: MountOptions; schema: Schema }>();
+const waiting = new Map<string, ((demo: MountedDemo) => void)[]>();
 
 export async function mountById(container: HTMLElement, id: string, options: MountOptions): Promise<MountedDemo> {
   const definition = await loadDemo(id);
   const demo = await mountDemo(container, definition, options);
   mounted.set(id, { demo, container, options, schema: definition.params });
+  for (const resolve of waiting.get(id) ?? []) resolve(demo);
+  waiting.delete(id);
   return demo;
+}
+
+/** The demo mounted under `id` now (a remount replaces it), if any. */
+export function currentDemo(id: string): MountedDemo | null {
+  return mounted.get(id)?.demo ?? null;
+}
+
+/** Resolves when the demo `id` has mounted (at once if it has). */
+export function whenMounted(id: string): Promise<MountedDemo> {
+  const now = currentDemo(id);
+  if (now) return Promise.resolve(now);
+  return new Promise((resolve) => waiting.set(id, [...(waiting.get(id) ?? []), resolve]));
 }
 
 /** Unmounts a demo and mounts it again where it was, in the same state. */

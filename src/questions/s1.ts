@@ -7,7 +7,7 @@ import { PRINTED_RULES, RULES, ruleSubstitutedTex, ruleTex, ruleValue } from '..
 import { texMatrix } from '../demos/common/format.ts';
 import { choices, defineQuestion, defineSetDemo } from './define.ts';
 import type { KnownMistake, QuestionDef } from './types.ts';
-import { BASIS, UNIT_NAMES, asNumber, asVector, clean, EXACT_MATCH, hiding, m, texDeg, texN, texV, within, wordsN, wordsV } from './words.ts';
+import { BASIS, UNIT_NAMES, asNumber, asVector, clean, EXACT_MATCH, hiding, m, signed, texDeg, texN, texV, within, wordsN, wordsV } from './words.ts';
 import { field, taskOf } from './check.ts';
 
 /** Axes whose unit vectors are rational: (2, 3, 6)/7 and the like, so that the prompt can give û exactly. */
@@ -56,7 +56,7 @@ const glRotatedEntry = defineQuestion({
       hint: `Find the entry of eq. 1 in ${entryName(row, col)}, then put in c = cos β, s = sin β and the components of û. The demo's matrix shows every entry once you have answered.`,
       right: `Right: the entry is ${wordsN(value)}.`,
       solution: [
-        `\\hat u = \\tfrac{1}{${pick.length}}${texV(axis)},\\quad c = \\cos ${texDeg(beta)} = ${texN(c)},\\quad s = \\sin ${texDeg(beta)} = ${texN(s)}`,
+        `\\hat u = \\tfrac{1}{${pick.length}}${texV(axis)},\\quad c = \\cos ${signed(texDeg(beta))} = ${texN(c)},\\quad s = \\sin ${signed(texDeg(beta))} = ${texN(s)}`,
         `R_{${row + 1}${col + 1}} = ${ruleTex(rule)}`,
         `= ${ruleSubstitutedTex(rule, u, c, s)}`,
       ],
@@ -96,7 +96,7 @@ const thirdTurn = defineQuestion({
       hint: 'A turn by 120° about the diagonal (1, 1, 1) shuffles the three axes; press Reveal to see the matrix of the demo.',
       right: `Right: ${UNIT_NAMES[e]} goes to ${wordsV(w)}.`,
       solution: [
-        `c = \\cos ${texDeg(beta)} = ${texN(Math.cos(degToRad(beta)))},\\quad s = \\sin ${texDeg(beta)} = ${texN(Math.sin(degToRad(beta)))},\\quad \\hat u = ${texV(normalize3(axis))}`,
+        `c = \\cos ${signed(texDeg(beta))} = ${texN(Math.cos(degToRad(beta)))},\\quad s = \\sin ${signed(texDeg(beta))} = ${texN(Math.sin(degToRad(beta)))},\\quad \\hat u = ${texV(normalize3(axis))}`,
         `R = ${texMatrix(matrix, 3, 3, 0)}`,
         `R\\,${UNIT_NAMES[e]} = \\text{column ${e + 1} of } R = ${texV(w)}`,
       ],

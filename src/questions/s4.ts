@@ -37,7 +37,7 @@ const jAboutI = defineQuestion({
       hint: 'The paper’s example has α = 45°, and j goes to k: a quarter turn. How large is the turn for your α?',
       right: `Right: j turns by 2α = ${2 * alpha}° about i, to ${wordsV(w)}.`,
       solution: [
-        `Q = \\cos ${texDeg(alpha)} + i\\sin ${texDeg(alpha)},\\quad Q\\,v\\,Q^{*}\\ \\text{turns by}\\ \\theta = 2\\alpha = ${texDeg(2 * alpha)}`,
+        `Q = \\cos ${signed(texDeg(alpha))} + i\\sin ${signed(texDeg(alpha))},\\quad Q\\,v\\,Q^{*}\\ \\text{turns by}\\ \\theta = 2\\alpha = ${texDeg(2 * alpha)}`,
         `w = \\cos\\theta\\;j + \\sin\\theta\\;(i\\times j) = ${texN(Math.cos(degToRad(2 * alpha)))}\\,j + ${signed(texN(Math.sin(degToRad(2 * alpha))))}\\,k = ${texV(w)}`,
       ],
     };
@@ -73,7 +73,7 @@ const halfAngle = defineQuestion({
       hint: 'Q = cos(θ/2) + û sin(θ/2): put in half of the turn.',
       right: `Right: Q = ${wordsQ(q)} (and −Q = ${wordsQ(q.map((x) => -x))} is the same turn).`,
       solution: [
-        `Q = \\cos\\tfrac{\\theta}{2} + \\hat u\\sin\\tfrac{\\theta}{2} = \\cos ${texDeg(theta / 2)} + (${texPure(u)})\\sin ${texDeg(theta / 2)}`,
+        `Q = \\cos\\tfrac{\\theta}{2} + \\hat u\\sin\\tfrac{\\theta}{2} = \\cos ${signed(texDeg(theta / 2))} + (${texPure(u)})\\sin ${signed(texDeg(theta / 2))}`,
         `= ${texQ(q)}`,
       ],
     };

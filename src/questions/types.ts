@@ -17,6 +17,14 @@ export type SectionId = (typeof SECTIONS)[number];
  */
 export type QuestionKind = 'predict' | 'compute' | 'set-demo' | 'choose';
 
+/** The kinds in words, as a question's card and the instructors' page name them. */
+export const KIND_WORDS: Readonly<Record<QuestionKind, string>> = {
+  predict: 'Predict, then reveal',
+  compute: 'Compute',
+  'set-demo': 'Set the demo',
+  choose: 'Choose, with a reason',
+};
+
 /** A value as the answer parser gives it: a number is [n, 0, 0, 0], a vector (a, b, c) is [0, a, b, c]. */
 export type Value4 = readonly [number, number, number, number];
 

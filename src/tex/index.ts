@@ -16,4 +16,4 @@
 
 export type { MathNode } from './tree.ts';
 export { parseTex, type ParsedTex } from './parse.ts';
-export { renderTex, toMarkup } from './render.ts';
+export { renderInlineText, renderTex, toMarkup } from './render.ts';

@@ -57,3 +57,21 @@ export function renderTex(target: Element, tex: string, display = false): void {
   });
   target.replaceChildren(lines);
 }
+
+const INLINE_TEX = /\\\(([\s\S]*?)\\\)/g;
+
+/** Writes text with inline TeX \( … \) into `target`: the words as text nodes, each formula typeset as renderTex does. */
+export function renderInlineText(target: Element, text: string): void {
+  const parts: Node[] = [];
+  let at = 0;
+  for (const match of text.matchAll(INLINE_TEX)) {
+    if (match.index > at) parts.push(document.createTextNode(text.slice(at, match.index)));
+    const slot = document.createElement('span');
+    slot.className = 'tex-inline';
+    renderTex(slot, match[1] ?? '');
+    parts.push(slot);
+    at = match.index + match[0].length;
+  }
+  if (at < text.length) parts.push(document.createTextNode(text.slice(at)));
+  target.replaceChildren(...parts);
+}

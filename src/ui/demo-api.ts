@@ -1,7 +1,8 @@
 // What a mounted demo offers its page, and through the embed page's bridge (src/pages/embed-api.ts)
 // a host page: its params and outputs, a strict set(), a change listener, and unmount.
 import type { AnyDemo, AnyParams, Outputs } from '../demos/contract.ts';
-import { coerce, type ParamValue } from '../params/schema.ts';
+import { coerce, type ParamValue, type Schema } from '../params/schema.ts';
+import type { Hidden } from '../questions/types.ts';
 import type { ChangeSource } from '../params/store.ts';
 
 export type SetResult = { ok: true } | { ok: false; errors: Record<string, string> };
@@ -9,6 +10,7 @@ export type SetResult = { ok: true } | { ok: false; errors: Record<string, strin
 export interface MountedDemo {
   readonly id: string;
   readonly title: string;
+  readonly schema: Schema;
   params(): Readonly<AnyParams>;
   outputs(): Readonly<Outputs>;
   /**
@@ -18,6 +20,11 @@ export interface MountedDemo {
   set(raw: Readonly<Record<string, unknown>>, source?: ChangeSource): SetResult;
   /** Called after every change, at most once per animation frame. */
   subscribe(listener: (source: ChangeSource) => void): () => void;
+  /**
+   * Hides what a question asks the reader to work out (readouts by label, the sentence, the panel, the picture),
+   * until it is called again with null. The sentence for screen readers is hidden with the written one.
+   */
+  conceal(hidden: Hidden | null): void;
   unmount(): void;
 }
 

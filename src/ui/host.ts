@@ -18,7 +18,11 @@ import { createLocalState } from './local-state.ts';
 import { createNotices } from './notices.ts';
 import { createPlayback } from './playback.ts';
 import { buildReadouts } from './readouts.ts';
+import type { Hidden } from '../questions/types.ts';
 import { loadViewCode, startView } from './view-host.ts';
+
+const CONCEALED_SENTENCE = 'The result is hidden until you answer the question below.';
+const PANEL_CONCEALED_TEXT = 'This part of the demo is hidden until you answer the question below.';
 
 export interface MountOptions {
   /** 'article': one demo among many; 'embed': the demo alone, filling its frame. */
@@ -42,6 +46,7 @@ export async function mountDemo(container: HTMLElement, demo: AnyDemo, options: 
   const store = createStore<AnyParams>({ ...defaults(demo.params), ...reading.values });
   let outputs = demo.compute(store.get());
   let unmounted = false;
+  let hidden: Hidden | null = null;
   const listeners = new Set<(source: ChangeSource) => void>();
 
   const notices = createNotices();
@@ -51,7 +56,7 @@ export async function mountDemo(container: HTMLElement, demo: AnyDemo, options: 
     store,
     (name, playing) => controls.setPlaying(name, playing),
     (atEnd) => {
-      announce(demo.describe(store.get(), outputs));
+      announce(sentence(store.get()));
       if (atEnd) announce.flush();
     },
   );
@@ -79,6 +84,8 @@ export async function mountDemo(container: HTMLElement, demo: AnyDemo, options: 
       },
       local,
     }) ?? null;
+  // Where a question hides the panel, a note says so in its place.
+  const panelNote = h('p', { class: 'demo-concealed-note', hidden: true }, PANEL_CONCEALED_TEXT);
   // The side column top to bottom; a panel placed 'below' goes across the whole demo, under it.
   const below = panel?.placement === 'below';
   const layout = layOut(
@@ -88,16 +95,21 @@ export async function mountDemo(container: HTMLElement, demo: AnyDemo, options: 
     [presets, controls.element, below ? null : panel?.element, readouts.element, summary, live, notices.element, actions],
     below ? panel.element : null,
   );
+  panel?.element.after(panelNote);
   const view = startView(layout.viewBox, demo, local, notices.show, viewCode);
 
   // ---- the one update path: compute once a change, the view at once, everything else once a frame
+  /** The sentence in words, or, while a question hides it, what the demo is set to do without its result. */
+  function sentence(p: Readonly<AnyParams>): string {
+    return hidden?.sentence ? CONCEALED_SENTENCE : demo.describe(p, outputs);
+  }
   /** Brings the controls, the panel, the readouts and the sentence to the params; gives the sentence. */
   function paint(): string {
     const p = store.get();
     controls.sync(p);
     panel?.update(p, outputs);
-    readouts.update(demo.readouts(p, outputs));
-    const words = demo.describe(p, outputs);
+    readouts.update(demo.readouts(p, outputs), new Set(hidden?.readouts ?? []));
+    const words = sentence(p);
     summary.textContent = words;
     return words;
   }
@@ -108,7 +120,7 @@ export async function mountDemo(container: HTMLElement, demo: AnyDemo, options: 
     for (const l of listeners) l(source);
   });
   /** The view follows each change at once (the stage draws it on its next frame). */
-  const showInView = (p: Readonly<AnyParams>): void => view.update(p, outputs, demo.describe(p, outputs));
+  const showInView = (p: Readonly<AnyParams>): void => view.update(p, outputs, sentence(p));
   store.subscribe((p, source) => {
     outputs = demo.compute(p);
     showInView(p);
@@ -122,6 +134,7 @@ export async function mountDemo(container: HTMLElement, demo: AnyDemo, options: 
   const api: MountedDemo = {
     id: demo.id,
     title: demo.title,
+    schema: demo.params,
     params: () => store.get(),
     outputs: () => outputs,
     set(raw, source = 'host') {
@@ -134,6 +147,15 @@ export async function mountDemo(container: HTMLElement, demo: AnyDemo, options: 
     subscribe(listener) {
       listeners.add(listener);
       return () => listeners.delete(listener);
+    },
+    conceal(next) {
+      hidden = next;
+      summary.classList.toggle('demo-summary--concealed', !!next?.sentence);
+      if (panel) panel.element.hidden = !!next?.panel;
+      panelNote.hidden = !(panel && next?.panel);
+      view.conceal(!!next?.view);
+      showInView(store.get());
+      paint();
     },
     unmount() {
       unmounted = true;

@@ -8,8 +8,12 @@ import type { Notify } from './notices.ts';
 
 export interface MountedView {
   update(params: Readonly<AnyParams>, outputs: Readonly<Outputs>, words: string): void;
+  /** Hides the picture (a question asks the reader to predict it) or shows it again. */
+  conceal(hidden: boolean): void;
   unmount(): void;
 }
+
+export const VIEW_CONCEALED_TEXT = 'The picture is hidden until you answer the question below: predict first, then reveal it.';
 
 export const NO_WEBGL_TEXT =
   'The 3D view needs WebGL, which this browser did not provide. Everything else in this demo works: the controls, the numbers and the sentence below follow each other as usual.';
@@ -36,12 +40,14 @@ export function loadViewCode(demo: AnyDemo): Promise<ViewCode> | null {
 export function startView(box: HTMLElement, demo: AnyDemo, local: LocalState, notify: Notify, code: Promise<ViewCode> | null): MountedView {
   let view: MountedView | null = null;
   let latest: Parameters<MountedView['update']> | null = null;
+  let concealed = false;
   let unmounted = false;
   if (code) {
     code
       .then((loaded) => {
         if (unmounted) return;
         view = mountView(box, demo, local, notify, loaded);
+        view?.conceal(concealed);
         if (latest) view?.update(...latest);
       })
       .catch((err: unknown) => {
@@ -54,6 +60,10 @@ export function startView(box: HTMLElement, demo: AnyDemo, local: LocalState, no
     update(...args) {
       latest = args;
       view?.update(...args);
+    },
+    conceal(hidden) {
+      concealed = hidden;
+      view?.conceal(hidden);
     },
     unmount() {
       unmounted = true;
@@ -77,7 +87,8 @@ function mountView(box: HTMLElement, demo: AnyDemo, local: LocalState, notify: N
   const touchButton = h('button', { type: 'button', class: 'action touch-toggle', 'aria-pressed': 'false' }, 'Turn with touch');
   const tools = h('div', { class: 'view-tools' }, resetButton, touchButton);
   const lostNotice = h('p', { class: 'view-lost', hidden: true }, 'The graphics context was lost. Restoring the 3D view…');
-  box.append(panesBox, lostNotice, tools);
+  const concealNote = h('p', { class: 'view-concealed', hidden: true }, VIEW_CONCEALED_TEXT);
+  box.append(panesBox, concealNote, lostNotice, tools);
 
   let touchEngaged = false;
   let tracker = new ResourceTracker();
@@ -126,7 +137,7 @@ function mountView(box: HTMLElement, demo: AnyDemo, local: LocalState, notify: N
       p.element.setAttribute('aria-label', `${p.label}: ${words}${hint}`);
     }
     // Reset view and the touch switch only where a view can be turned.
-    tools.hidden = !handles.some((p) => p.handle.canOrbit());
+    tools.hidden = panesBox.hidden || !handles.some((p) => p.handle.canOrbit());
   }
 
   resetButton.addEventListener('click', () => {
@@ -168,6 +179,15 @@ function mountView(box: HTMLElement, demo: AnyDemo, local: LocalState, notify: N
 
   return {
     update: apply,
+    conceal(hidden) {
+      // The note takes the panes' height, so that the demo does not jump; a pane with no size is not drawn.
+      if (hidden && !panesBox.hidden) concealNote.style.minHeight = `${panesBox.getBoundingClientRect().height}px`;
+      panesBox.hidden = hidden;
+      concealNote.hidden = !hidden;
+      tools.hidden = hidden || !handles.some((p) => p.handle.canOrbit());
+      if (last) apply(last.params, last.outputs, last.words);
+      for (const p of handles) p.handle.request();
+    },
     unmount() {
       scheme.removeEventListener('change', onScheme);
       unsubscribeLocal();
