@@ -1,5 +1,6 @@
 // The example course page's own script: it drives the two embedded demos through their
-// postMessage API (protocol 1) and shows what they answer. Written as a course author would.
+// postMessage API (protocol 1) and shows what they answer, and keeps the score of the embedded
+// question from its answer messages. Written as a course author would.
 'use strict';
 
 const PREFIX = 'quaternion-explainer:';
@@ -17,8 +18,25 @@ function round(n) {
   return Math.round(n * 1000) / 1000;
 }
 
+function tries(n) {
+  return n + (n === 1 ? ' try' : ' tries');
+}
+
+// An answer as the frame sends it: the text typed, the texts of several fields, the option's id, or the demo's
+// parameters. Shown as text only, and cut short: it comes from another page.
+function answerText(answer) {
+  const value = (v) => (Array.isArray(v) ? '(' + v.join(', ') + ')' : v === undefined || v === null ? '—' : String(v));
+  const text = answer !== null && typeof answer === 'object' ? Object.entries(answer).map(([k, v]) => k + ' = ' + value(v)).join(', ') : value(answer);
+  return text.length > 120 ? text.slice(0, 119) + '…' : text;
+}
+
+function isAnswer(data) {
+  return typeof data.question === 'string' && data.question.length <= 80 && typeof data.correct === 'boolean' && Number.isInteger(data.attempts) && data.attempts >= 0;
+}
+
 function describe(data) {
   if (data.type === PREFIX + 'error') return 'error: ' + data.message;
+  if (data.type === PREFIX + 'answer') return data.question + (data.correct ? ' right' : ' wrong') + ' (' + tries(data.attempts) + '): ' + answerText(data.answer);
   const o = data.outputs || {};
   if (o.matrix) return 'matrix = [' + o.matrix.map(round).join(', ') + ']';
   if (o.w) return 'q = [' + o.q.map(round).join(', ') + '], w = [' + o.w.map(round).join(', ') + ']';
@@ -36,11 +54,57 @@ document.addEventListener('click', (event) => {
 // A frame's buttons wait for its demo to say it is ready.
 for (const button of document.querySelectorAll('button[data-frame]')) button.disabled = true;
 
+// The question's frame gets its address here: with parentOrigin, the frame takes messages from this page's origin
+// only and sends its own (answers included) to it only. A page opened from a file has no origin to name.
+for (const frame of document.querySelectorAll('iframe[data-embed]')) {
+  const url = new URL(frame.dataset.embed, location.href);
+  if (location.origin !== 'null') url.searchParams.set('parentOrigin', location.origin);
+  frame.src = url.href;
+}
+
+// The score of each question: its tries, whether it was ever right, and the last answer.
+const scores = new Map();
+
+function scoreRow(id) {
+  const existing = scores.get(id);
+  if (existing) return existing.row;
+  const row = document.createElement('tr');
+  const name = document.createElement('th');
+  name.scope = 'row';
+  const code = document.createElement('code');
+  code.textContent = id;
+  name.append(code);
+  row.append(name, document.createElement('td'), document.createElement('td'), document.createElement('td'));
+  document.getElementById('scores-empty')?.remove();
+  document.getElementById('scores').append(row);
+  return row;
+}
+
+function recordAnswer(data) {
+  const row = scoreRow(data.question);
+  const correct = data.correct || (scores.get(data.question)?.correct ?? false);
+  scores.set(data.question, { row, correct });
+  const [, triesCell, rightCell, answerCell] = row.children;
+  triesCell.textContent = String(data.attempts);
+  rightCell.textContent = correct ? 'right' : 'not yet';
+  answerCell.textContent = answerText(data.answer);
+  document.getElementById('score-status').textContent = data.question + ': ' + (correct ? 'right' : 'not yet right') + ' after ' + tries(data.attempts);
+}
+
+// The origin a frame's page comes from: a message claiming to be from the frame must come from there too.
+function frameOrigin(frame) {
+  return new URL(frame.src, location.href).origin;
+}
+
 window.addEventListener('message', (event) => {
   const data = event.data;
   if (!data || typeof data.type !== 'string' || !data.type.startsWith(PREFIX)) return;
-  const frame = [...document.querySelectorAll('iframe')].find((f) => f.contentWindow === event.source);
+  const frame = [...document.querySelectorAll('iframe')].find((f) => f.contentWindow === event.source && frameOrigin(f) === event.origin);
   if (!frame) return;
+  if (data.type === PREFIX + 'answer') {
+    if (!isAnswer(data)) return;
+    recordAnswer(data);
+  }
   if (data.type === PREFIX + 'ready') {
     for (const button of document.querySelectorAll(`button[data-frame="${frame.id}"]`)) button.disabled = false;
   }

@@ -1,6 +1,7 @@
 // The instructors' page: the catalogue of demos, generated from their own definitions (title,
 // summary, parameters with kinds, ranges, defaults and units, presets), each with an example link
-// and an example iframe. Nothing here is written twice: it reads the same schemas the demos use.
+// and an example iframe, and the list of questions (question-catalogue.ts), generated from theirs.
+// Nothing here is written twice: it reads the same schemas and definitions the demos and questions use.
 import type { AnyDemo, AnyParams } from '../demos/contract.ts';
 import { loadAllDemos } from '../demos/registry.ts';
 import { defaults, formatNumber, serialize, type ParamSpec } from '../params/schema.ts';
@@ -87,15 +88,25 @@ function card(demo: AnyDemo): HTMLElement {
   );
 }
 
-const root = document.getElementById('demo-catalogue');
-if (root) {
-  loadAllDemos()
-    .then((demos) => {
-      root.replaceChildren(
-        h('nav', { 'aria-label': 'Demos on this page' }, h('ul', { class: 'catalogue-index' }, ...demos.map((d) => h('li', {}, h('a', { href: `#catalogue-${d.id}` }, d.title))))),
-        ...demos.map(card),
-      );
-    })
-    .catch((err: unknown) => root.replaceChildren(h('p', { class: 'notice notice-warn' }, `The catalogue could not be built: ${String(err)}`)))
+/** Fills `root` with what `build` gives, or says why it could not; either way the region is no longer busy. */
+function fill(root: HTMLElement | null, what: string, build: () => Promise<Node[]>): void {
+  if (!root) return;
+  build()
+    .then((nodes) => root.replaceChildren(...nodes))
+    .catch((err: unknown) => root.replaceChildren(h('p', { class: 'notice notice-warn' }, `${what} could not be built: ${String(err)}`)))
     .finally(() => root.removeAttribute('aria-busy'));
 }
+
+const demosLoaded = loadAllDemos();
+fill(document.getElementById('demo-catalogue'), 'The catalogue', async () => {
+  const demos = await demosLoaded;
+  return [
+    h('nav', { 'aria-label': 'Demos on this page' }, h('ul', { class: 'catalogue-index' }, ...demos.map((d) => h('li', {}, h('a', { href: `#catalogue-${d.id}` }, d.title))))),
+    ...demos.map(card),
+  ];
+});
+// The questions' code loads with its list only (a chunk of its own), beside the demos' models it names.
+fill(document.getElementById('question-catalogue'), 'The list of questions', async () => {
+  const [demos, { questionCatalogue }] = await Promise.all([demosLoaded, import('./question-catalogue.ts')]);
+  return questionCatalogue(demos, location.href);
+});

@@ -17,12 +17,19 @@ export function escapeAttribute(text: string): string {
   return text.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
 }
 
-/** The iframe snippet for a demo in a state, at a size. No sandbox attribute (see the README). */
-export function embedSnippet(demo: AnyDemo, params: Readonly<AnyParams>, size: EmbedSize, base: string): string {
+/**
+ * The iframe snippet of an address of the embed page, at a size: the one shape of every snippet the site gives (a
+ * demo's, a question's, a section's questions). No sandbox attribute (see the README).
+ */
+export function frameSnippet(src: string, title: string, size: EmbedSize): string {
   const s = EMBED_SIZES.find((x) => x.value === size) ?? EMBED_SIZES[1];
-  const src = linkFor(demo, params, 'embed', base);
   const style = s.value === 'full' ? ' style="width:100%;max-width:100%;border:0"' : ' style="border:0;max-width:100%"';
-  return `<iframe src="${escapeAttribute(src)}" title="${escapeAttribute(`${demo.title} (interactive demo)`)}" width="${s.width}" height="${s.height}"${style} loading="lazy" allowfullscreen></iframe>`;
+  return `<iframe src="${escapeAttribute(src)}" title="${escapeAttribute(title)}" width="${s.width}" height="${s.height}"${style} loading="lazy" allowfullscreen></iframe>`;
+}
+
+/** The iframe snippet for a demo in a state, at a size. */
+export function embedSnippet(demo: AnyDemo, params: Readonly<AnyParams>, size: EmbedSize, base: string): string {
+  return frameSnippet(linkFor(demo, params, 'embed', base), `${demo.title} (interactive demo)`, size);
 }
 
 /** Opens the dialog for `demo` in state `params`; returns the dialog element (removed on close). */

@@ -71,6 +71,7 @@ test.describe('on a phone, with a strict CSP and reduced motion', () => {
       if (part === 1) {
         await page.goto(`${policy.base}instructors.html`);
         await expect(page.locator('.catalogue-card').first()).toBeVisible();
+        await expect(page.locator('.question-entry').first()).toBeVisible();
         const listed = await page.locator('.catalogue-card').evaluateAll((cards) => cards.map((c) => c.id.replace('catalogue-', '')));
         expect(listed).toEqual([...DEMO_IDS]);
         await expectPhoneLayout(page, "the instructors' page");
