@@ -295,6 +295,9 @@ test('ten unmounts and remounts of every demo: three.js counts and DOM counts re
   // then after the restore every visible view draws again (checked by pixels).
   consoleWatch.allow(/CONTEXT_LOST_WEBGL/);
   await page.locator('#demo-composition [data-pane="pq"]').scrollIntoViewIfNeeded();
+  // The question blocks that came near are filled first (the page grows under them while they are).
+  await page.waitForFunction(() => document.querySelectorAll('section.questions[data-mount-started][aria-busy]').length === 0);
+  await settle(page);
   await page.waitForTimeout(600);
   const before = await inkPerPane(page);
   const keys = Object.keys(before).filter((k) => before[k]! > 50);
@@ -304,7 +307,6 @@ test('ten unmounts and remounts of every demo: three.js counts and DOM counts re
   await page.evaluate(() => window.__quaternionExplainer!.restoreContext());
   await expect(page.locator('.view-lost:visible')).toHaveCount(0);
   await settle(page);
-  await page.waitForTimeout(300);
-  const after = await inkPerPane(page);
-  for (const k of keys) expect(after[k], `${k} draws again after the restore`).toBeGreaterThan(before[k]! * 0.8);
+  // Every view is drawn again, however long the restored context takes to fill on a busy machine.
+  for (const k of keys) await expect.poll(async () => (await inkPerPane(page))[k], { message: `${k} draws again after the restore`, timeout: 10_000 }).toBeGreaterThan(before[k]! * 0.8);
 });
