@@ -84,12 +84,12 @@ const thirdTurn = defineQuestion({
     const back = image(axis, -beta, BASIS[e]!);
     const matrix = clean(axisAngleMatrix(axis, degToRad(beta)));
     return {
-      prompt: `Predict, then reveal: glRotated(${beta}, ${axis.join(', ')}) turns by ${m(texDeg(beta))} about ${m(texV(axis))}. Where does ${m(UNIT_NAMES[e]!)} go? Type the vector, each component to within 0.01.`,
+      prompt: `glRotated(${beta}, ${axis.join(', ')}) turns by ${m(texDeg(beta))} about ${m(texV(axis))}. Where does ${m(UNIT_NAMES[e]!)} go? Type the vector, each component to within 0.01.`,
       params: { axis, angle: beta, printed: false },
       hide: hiding([], true),
       answer: {
         type: 'fields',
-        fields: [field('w', 'goes to', 'vector', asVector(w), within(0.01), [
+        fields: [field('w', `${UNIT_NAMES[e]!} goes to`, 'vector', asVector(w), within(0.01), [
           { id: 'other-direction', value: asVector(back), feedback: `That is where ${UNIT_NAMES[e]} goes under the turn the other way, by ${-beta}°. Seen from the tip of the axis, a positive angle turns counter-clockwise: i → j → k → i for +120° about (1, 1, 1).` },
         ])],
       },

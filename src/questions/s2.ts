@@ -141,7 +141,7 @@ const unitProduct = defineQuestion({
     const product = multiply(BASIS_Q[a]!, BASIS_Q[b]!);
     const [na, nb] = [UNIT_NAMES[a]!, UNIT_NAMES[b]!];
     return {
-      prompt: `Predict, then reveal: what is the product ${m(na + nb)} (${m(na)} on the left)? Type it as a quaternion, for example -k.`,
+      prompt: `What is the product ${m(na + nb)} (${m(na)} on the left)? Type it as a quaternion, for example -k.`,
       params: { row: na, col: nb },
       hide: hiding(['Product', 'Reversed', 'Order', 'Cycle', 'Right-hand rule', 'Where it comes from'], true),
       answer: {

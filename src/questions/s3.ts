@@ -31,7 +31,7 @@ const realPartOfQv = defineQuestion({
     } while (dot3(vectorPart(q), v) === 0);
     const d = dot3(vectorPart(q), v);
     return {
-      prompt: `Predict, then reveal: with ${m(`Q = ${texQ(q)}`)} and the vector ${m(`v = ${texV(v)}`)} (the pure quaternion ${m('0 + \\vec v')}), what is the real part of ${m('Q\\,v')}?`,
+      prompt: `With ${m(`Q = ${texQ(q)}`)} and the vector ${m(`v = ${texV(v)}`)} (the pure quaternion ${m('0 + \\vec v')}), what is the real part of ${m('Q\\,v')}?`,
       params: { product: 'qv', input: 'components', q, v },
       hide: hiding(['Product', 'Real part', 'Vector part'], true),
       answer: {

@@ -24,7 +24,7 @@ const jAboutI = defineQuestion({
     const alpha = r.pick([30, 45, 60, 90, 120, 135, 150, -30, -45, -60]);
     const w = turned(I, 2 * alpha, J);
     return {
-      prompt: `Predict, then reveal: in the paper's encoding ${m('Q = \\cos\\alpha + \\hat u\\sin\\alpha')} with ${m('\\hat u = i')} and ${m(`\\alpha = ${texDeg(alpha)}`)}. Where does ${m('w = Q\\,v\\,Q^{*}')} put ${m('v = j')}? Type the vector, each component to within 0.01.`,
+      prompt: `In the paper's encoding ${m('Q = \\cos\\alpha + \\hat u\\sin\\alpha')} with ${m('\\hat u = i')} and ${m(`\\alpha = ${texDeg(alpha)}`)}. Where does ${m('w = Q\\,v\\,Q^{*}')} put ${m('v = j')}? Type the vector, each component to within 0.01.`,
       params: { axis: I, angle: alpha, encoding: 'paper', v: J, operator: 'qvq*' },
       hide: hiding(['The turn', 'Rotated vector', 'Across the axis'], true),
       answer: {
@@ -92,7 +92,7 @@ const minusQ = defineQuestion({
     const theta = r.pick([40, 70, 100, 130, 210, 250, 290, 320]);
     const q: Quat = clean(fromAxisAngle(BASIS[e]!, degToRad(theta)));
     return {
-      prompt: `The object is turned by ${m(`\\theta = ${texDeg(theta)}`)} about ${m(UNIT_NAMES[e]!)} with ${m(`q = \\cos\\tfrac{\\theta}{2} + \\hat u\\sin\\tfrac{\\theta}{2} = ${texQ(q)}`)}. Predict, then reveal: you tick “Use −q instead of q”. What does the object do?`,
+      prompt: `The object is turned by ${m(`\\theta = ${texDeg(theta)}`)} about ${m(UNIT_NAMES[e]!)} with ${m(`q = \\cos\\tfrac{\\theta}{2} + \\hat u\\sin\\tfrac{\\theta}{2} = ${texQ(q)}`)}. What does the object do if you tick “Use −q instead of q”?`,
       params: { axis: BASIS[e]!, angle: theta, negate: false },
       hide: hiding(['Same turn'], true, false),
       answer: choices(

@@ -88,7 +88,7 @@ const transposeTurn = defineQuestion({
     const m3 = toMatrix3(fromAxisAngle(BASIS[a]!, degToRad(theta)));
     const w = clean(multiplyMat3Vec3(transpose3(m3), v));
     return {
-      prompt: `Predict, then reveal: the turn by ${m(`\\theta = ${texDeg(theta)}`)} about ${m(UNIT_NAMES[a]!)} has the matrix ${m('M(Q)')}. With “Use the transpose” ticked, the demo applies ${m('M(Q)^{\\mathsf T}')} to ${m(`v = ${texV(v)}`)}. Where does ${m('v')} go? Each component to within 0.01.`,
+      prompt: `The turn by ${m(`\\theta = ${texDeg(theta)}`)} about ${m(UNIT_NAMES[a]!)} has the matrix ${m('M(Q)')}. With “Use the transpose” ticked, the demo applies ${m('M(Q)^{\\mathsf T}')} to ${m(`v = ${texV(v)}`)}. Where does ${m('v')} go? Each component to within 0.01.`,
       params: { axis: BASIS[a]!, angle: theta, v, transpose: true },
       hide: hiding(['Term t₁', 'Term t₂', 'Term t₃', 'Their sum'], true),
       answer: {

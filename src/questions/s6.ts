@@ -64,7 +64,7 @@ const frontView = defineQuestion({
     const formula =
       about === 'y' ? `w = (\\cos t\\cos\\theta,\\ \\sin t,\\ -\\cos t\\sin\\theta)` : `w = (\\cos t,\\ \\sin t\\cos\\theta,\\ \\sin t\\sin\\theta)`;
     return {
-      prompt: `Predict, then reveal: the simulation turns the point ${m(`v = (\\cos t, \\sin t, 0)`)} with ${m(`t = ${texDeg(t)}`)} by ${m(`\\theta = ${texDeg(theta)}`)} about the ${m(about)} axis, with ${m('Q = \\cos\\tfrac{\\theta}{2} + \\hat u\\sin\\tfrac{\\theta}{2}')}. Where is ${m('w = Q\\,v\\,Q^{*}')}, with its depth ${m('z')} too? Each component to within 0.01.`,
+      prompt: `The simulation turns the point ${m(`v = (\\cos t, \\sin t, 0)`)} with ${m(`t = ${texDeg(t)}`)} by ${m(`\\theta = ${texDeg(theta)}`)} about the ${m(about)} axis, with ${m('Q = \\cos\\tfrac{\\theta}{2} + \\hat u\\sin\\tfrac{\\theta}{2}')}. Where is ${m('w = Q\\,v\\,Q^{*}')}, with its depth ${m('z')} too? Each component to within 0.01.`,
       params: { axis, angle: theta, t, view: 'paper' },
       hide: hiding(['Q v Q*', 'Drawn point', "The paper's screen", 'Whole path'], true, false),
       answer: {
@@ -119,7 +119,7 @@ const blueAboutGreen = defineQuestion({
     const storage = order === 'bgr' ? '(b, g, r), as OpenCV does' : '(r, g, b)';
     const matrix = direction === 'cw' ? m('M^{\\mathsf T}') : m('M');
     return {
-      prompt: `Predict, then reveal: the flat blue image is turned by ${m(texDeg(angle))} about green by code that stores each colour as ${storage} and multiplies it by ${matrix}${direction === 'cw' ? ' (the transposed matrix, as the paper’s Table 4 does)' : ''}. Which colour does the screen show?`,
+      prompt: `The flat blue image is turned by ${m(texDeg(angle))} about green by code that stores each colour as ${storage} and multiplies it by ${matrix}${direction === 'cw' ? ' (the transposed matrix, as the paper’s Table 4 does)' : ''}. Which colour does the screen show?`,
       params: { image: 'blue', axis: [0, 1, 0], angle, order, direction, clip: false },
       hide: hiding(['Red, green, blue go to', 'The turn, in RGB', 'Centre pixel', 'Clipped pixels'], true),
       answer: choices(r, { id: shown, text: text[shown], explanation: why }, wrong),

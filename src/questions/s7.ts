@@ -137,7 +137,7 @@ const slerpSpeed = defineQuestion({
     const qB = turn(axis, angleB);
     const speed = Math.round(rotationAngleBetween(qA, qB) * 1e9) / 1e9;
     return {
-      prompt: `Predict, then reveal: A turns by ${m(texDeg(angleA))} and B by ${m(texDeg(angleB))}, both about ${m(`\\hat u = ${texV(axis)}`)}. As ${m('t')} runs from 0 to 1, how fast does slerp turn the aircraft, in degrees per unit of ${m('t')}?`,
+      prompt: `A turns by ${m(texDeg(angleA))} and B by ${m(texDeg(angleB))}, both about ${m(`\\hat u = ${texV(axis)}`)}. As ${m('t')} runs from 0 to 1, how fast does slerp turn the aircraft, in degrees per unit of ${m('t')}?`,
       params: { axisA: axis, angleA, axisB: axis, angleB, t: 0.5, method: 'slerp' },
       hide: hiding(['Shorter arc', 'slerp'], true),
       answer: {
@@ -206,7 +206,7 @@ const pqAgainstQp = defineQuestion({
       if (w.every((x, i) => Math.abs(x - wrong[i]!) < 0.1)) continue;
       const afterQ = clean(rotateVector(Q, NOSE));
       return {
-        prompt: `Predict, then reveal: ${m('P')} turns by ${m(texDeg(angleP))} about ${m(UNIT_NAMES[a]!)} and ${m('Q')} by ${m(texDeg(angleQ))} about ${m(UNIT_NAMES[b]!)}, both about the world's fixed axes. The aircraft's nose points along ${m('x = (1, 0, 0)')}. Where does it point after the rotation ${m('PQ')}, that is ${m('w = (PQ)\\,v\\,(PQ)^{*}')}? Each component to within 0.01.`,
+        prompt: `${m('P')} turns by ${m(texDeg(angleP))} about ${m(UNIT_NAMES[a]!)} and ${m('Q')} by ${m(texDeg(angleQ))} about ${m(UNIT_NAMES[b]!)}, both about the world's fixed axes. The aircraft's nose points along ${m('x = (1, 0, 0)')}. Where does it point after the rotation ${m('PQ')}, that is ${m('w = (PQ)\\,v\\,(PQ)^{*}')}? Each component to within 0.01.`,
         params: { axisP: BASIS[a]!, angleP, axisQ: BASIS[b]!, angleQ, frame: 'world', progress: 2 },
         hide: hiding(['PQ', 'QP', 'Difference', 'Apart by'], true),
         answer: {

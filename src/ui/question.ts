@@ -198,7 +198,7 @@ function reported(a: Answer): unknown {
 function comparison(variant: Variant, given: Answer | null): string {
   const answer = variant.answer;
   if (answer.type === 'fields' && given && 'fields' in given) {
-    return answer.fields.map((f) => `You predicted ${f.label} ${given.fields[f.name] ?? ''}; the demo shows ${f.label} ${valueWords(f.expected, f.kind)}.`).join(' ');
+    return answer.fields.map((f) => `Your prediction: ${f.label} ${given.fields[f.name] ?? ''}. The demo: ${f.label} ${valueWords(f.expected, f.kind)}.`).join(' ');
   }
   if (answer.type === 'choice' && given && 'choice' in given) {
     const right = answer.choices.find((c) => c.correct);

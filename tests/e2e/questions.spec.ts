@@ -42,7 +42,7 @@ test('in the article: predict then reveal in two demos, a wrong then a right ans
   const w = jAboutI.fields[0]!;
   const q1 = card(page, 's4-j-about-i');
   await open(page, 's4-j-about-i');
-  await expect(q1.locator('.question-prompt')).toContainText('Predict, then reveal');
+  await expect(q1.locator('.question-kind')).toHaveText('Predict, then reveal');
   await q1.locator('input').focus();
   const rv = page.locator('#demo-rotate-vector');
   await expect(rv.locator('.view-concealed')).toBeVisible();
@@ -71,7 +71,7 @@ test('in the article: predict then reveal in two demos, a wrong then a right ans
   await q1.getByRole('button', { name: 'Reveal' }).click();
   await expect(rv.locator('.view-concealed')).toBeHidden();
   await expect(rv.locator('.demo-panes')).toBeVisible();
-  await expect(q1.locator('.question-feedback')).toContainText(`You predicted w = ${typed(notDoubled.value, 'vector', 3)}; the demo shows w =`);
+  await expect(q1.locator('.question-feedback')).toContainText(`Your prediction: w = ${typed(notDoubled.value, 'vector', 3)}. The demo: w = (`);
   await expect(q1.locator('.question-feedback')).toContainText('✗ Your prediction was not right.');
   await expect(q1.locator('.question-solution')).toBeVisible();
   await expect(rv.locator('.demo-summary')).not.toHaveText('The result is hidden until you answer the question below.');
