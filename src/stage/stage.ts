@@ -7,6 +7,7 @@ import type { Vec3 } from '../math/index.ts';
 import { OrbitRig } from './orbit.ts';
 import { fitCamera, pictureBox, type PictureBox } from './pane-fit.ts';
 import { layoutLabels, type ScreenBox } from './primitives/label-placement.ts';
+import { printPictures, type PanePicture } from './print-pictures.ts';
 import type { Pane } from './view.ts';
 
 export interface PaneHandle {
@@ -82,12 +83,29 @@ function stageCanvas(): HTMLCanvasElement {
   return canvas;
 }
 
-function mountLayer(canvas: HTMLCanvasElement): void {
+function mountLayer(canvas: HTMLCanvasElement): HTMLElement {
   const layer = document.createElement('div');
   layer.className = 'stage-layer';
   layer.setAttribute('aria-hidden', 'true');
   layer.append(canvas);
   document.body.append(layer);
+  return layer;
+}
+
+/**
+ * An element in full screen (a demo's figure) is shown alone, in the top layer: the layer goes into it while it is
+ * there (held over the screen by its CSS, src/ui/fullscreen.css) and back to the page after, and a scroll inside it
+ * moves the panes as the page's scroll does.
+ */
+function followFullscreen(layer: HTMLElement, requestFrame: () => void): void {
+  let holder: Element | null = null;
+  document.addEventListener('fullscreenchange', () => {
+    holder?.removeEventListener('scroll', requestFrame);
+    holder = document.fullscreenElement;
+    (holder ?? document.body).append(layer);
+    holder?.addEventListener('scroll', requestFrame, { passive: true });
+    requestFrame();
+  });
 }
 
 function createRenderer(canvas: HTMLCanvasElement, context: WebGL2RenderingContext): WebGLRenderer {
@@ -100,36 +118,61 @@ function createRenderer(canvas: HTMLCanvasElement, context: WebGL2RenderingConte
 
 const canvasSize = new Vector2();
 
-/** Sizes the canvas to the viewport and moves it to where the page has scrolled; gives the viewport's size. */
+/** Sizes the canvas to the viewport (or to the element in full screen, where it stays put) and moves it to where
+ * the page has scrolled; gives that size. */
 function fitCanvas(renderer: WebGLRenderer, canvas: HTMLCanvasElement): { width: number; height: number } {
-  const width = document.documentElement.clientWidth;
-  const height = window.innerHeight;
+  const full = document.fullscreenElement;
+  const width = full ? full.clientWidth : document.documentElement.clientWidth;
+  const height = full ? full.clientHeight : window.innerHeight;
   renderer.getSize(canvasSize);
   if (canvasSize.x !== width || canvasSize.y !== height) renderer.setSize(width, height, true);
-  canvas.style.transform = `translate(${window.scrollX}px, ${window.scrollY}px)`;
+  canvas.style.transform = full ? 'none' : `translate(${window.scrollX}px, ${window.scrollY}px)`;
   return { width, height };
 }
 
 /** Draws one pane into its element's rectangle of the canvas, if it is on screen (a viewport `width` × `height`)
  * and not empty; says whether it drew. */
 function drawPane(renderer: WebGLRenderer, p: MountedPane, width: number, height: number): boolean {
-  if (!p.visible) return false;
+  // In full screen, the panes of the page behind are not seen: they might lie under the screen's.
+  if (!p.visible || !(document.fullscreenElement?.contains(p.element) ?? true)) return false;
   const rect = p.element.getBoundingClientRect();
   if (rect.bottom <= 0 || rect.top >= height || rect.right <= 0 || rect.left >= width) return false;
   const picture = pictureOf(p.element, rect);
   if (picture.width < 1 || picture.height < 1) return false;
+  renderPane(renderer, p, rect.left, height - rect.bottom, picture);
+  p.draws++;
+  return true;
+}
+
+/** Renders a pane's scene into a rectangle of the canvas the size of its picture, `left` and `bottom` from the
+ * canvas's bottom left corner (CSS pixels). */
+function renderPane(renderer: WebGLRenderer, p: MountedPane, left: number, bottom: number, picture: PictureBox): void {
   const { scene, camera } = p.pane;
   fitCamera(camera, picture.width / picture.height);
-  const bottom = height - rect.bottom;
-  renderer.setViewport(rect.left, bottom, picture.width, picture.height);
-  renderer.setScissor(rect.left, bottom, picture.width, picture.height);
+  renderer.setViewport(left, bottom, picture.width, picture.height);
+  renderer.setScissor(left, bottom, picture.width, picture.height);
   // The labels are laid out with the scene's matrices as the renderer will compute them.
   scene.updateMatrixWorld();
   camera.updateMatrixWorld();
   layoutLabels(scene, camera, renderer, picture.keepOut);
   renderer.render(scene, camera);
-  p.draws++;
-  return true;
+}
+
+/** Draws each mounted pane, on screen or not, into the canvas's bottom left corner and hands that corner to `take`
+ * before drawing the next (for printing: print-pictures.ts). A picture larger than the canvas is skipped. */
+function drawEachPane(renderer: WebGLRenderer, panes: Iterable<MountedPane>, take: (picture: PanePicture) => void): void {
+  const canvas = renderer.domElement;
+  const ratio = renderer.getPixelRatio();
+  renderer.setScissorTest(true);
+  for (const p of panes) {
+    const rect = p.element.getBoundingClientRect();
+    const picture = pictureOf(p.element, rect);
+    const width = Math.round(picture.width * ratio);
+    const height = Math.round(picture.height * ratio);
+    if (width < 1 || height < 1 || width > canvas.width || height > canvas.height) continue;
+    renderPane(renderer, p, 0, 0, picture);
+    take({ element: p.element, source: canvas, sx: 0, sy: canvas.height - height, width, height, top: picture.top / rect.height, share: picture.height / rect.height });
+  }
 }
 
 /** Where a pane's picture goes in its element (rect): below what the page lays over its top (an inset's caption,
@@ -213,7 +256,7 @@ function createStage(): Stage | null {
   const canvas = stageCanvas();
   const context = probeContext(canvas);
   if (!context) return null;
-  mountLayer(canvas);
+  const layer = mountLayer(canvas);
   const renderer = createRenderer(canvas, context);
   // Kept from the start: once the context is lost, getExtension() gives nothing.
   const loseExtension = context.getExtension('WEBGL_lose_context');
@@ -229,6 +272,7 @@ function createStage(): Stage | null {
     requestAnimationFrame(drawFrame);
   }
   const panes = paneSet(requestFrame);
+  followFullscreen(layer, requestFrame);
 
   function drawFrame(): void {
     frameRequested = false;
@@ -276,6 +320,12 @@ function createStage(): Stage | null {
     }),
   };
   installTestHook(api, panes.byKey, loseExtension);
+  printPictures((take) => {
+    if (contextLost) return;
+    drawEachPane(renderer, panes.byKey.values(), take);
+    // The corner drawn into is on screen: the page's own frame goes back before the browser shows it.
+    drawFrame();
+  });
   return api;
 }
 
