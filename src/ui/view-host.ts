@@ -1,10 +1,11 @@
 // Puts a demo's 3D view on the page's stage: one element per pane, a reset-view button, the
-// "turn with touch" switch, the notices for no WebGL and for a lost context, and a rebuild when
-// the colour scheme changes. Loads three.js (with the stage) only when a demo needs it.
+// "turn with touch" switch, the full-screen button, the notices for no WebGL and for a lost context,
+// and a rebuild when the colour scheme changes. Loads three.js (with the stage) only when a demo needs it.
 import type { AnyDemo, AnyParams, LocalState, Outputs, ViewTools } from '../demos/contract.ts';
 import type { DemoView, Pane } from '../stage/view.ts';
 import { h, prefersReducedMotion } from '../dom/dom.ts';
 import type { Notify } from './notices.ts';
+import './fullscreen.css';
 
 export interface MountedView {
   update(params: Readonly<AnyParams>, outputs: Readonly<Outputs>, words: string): void;
@@ -85,7 +86,8 @@ function mountView(box: HTMLElement, demo: AnyDemo, local: LocalState, notify: N
   const panesBox = h('div', { class: 'demo-panes' });
   const resetButton = h('button', { type: 'button', class: 'action' }, 'Reset view');
   const touchButton = h('button', { type: 'button', class: 'action touch-toggle', 'aria-pressed': 'false' }, 'Turn with touch');
-  const tools = h('div', { class: 'view-tools' }, resetButton, touchButton);
+  const full = fullScreenButton(box.closest('figure'), notify);
+  const tools = h('div', { class: 'view-tools' }, resetButton, touchButton, full?.button);
   const lostNotice = h('p', { class: 'view-lost', hidden: true }, 'The graphics context was lost. Restoring the 3D view…');
   const concealNote = h('p', { class: 'view-concealed', hidden: true }, VIEW_CONCEALED_TEXT);
   box.append(panesBox, concealNote, lostNotice, tools);
@@ -136,8 +138,15 @@ function mountView(box: HTMLElement, demo: AnyDemo, local: LocalState, notify: N
       const hint = orbits ? ' Drag, or use the arrow keys, to turn the view.' : '';
       p.element.setAttribute('aria-label', `${p.label}: ${words}${hint}`);
     }
-    // Reset view and the touch switch only where a view can be turned.
-    tools.hidden = panesBox.hidden || !handles.some((p) => p.handle.canOrbit());
+    showTools();
+  }
+
+  /** Reset view and the touch switch only where a view can be turned and is shown; full screen wherever allowed. */
+  function showTools(): void {
+    const turnable = !panesBox.hidden && handles.some((p) => p.handle.canOrbit());
+    resetButton.hidden = !turnable;
+    touchButton.hidden = !turnable;
+    tools.hidden = !turnable && !full;
   }
 
   resetButton.addEventListener('click', () => {
@@ -162,10 +171,12 @@ function mountView(box: HTMLElement, demo: AnyDemo, local: LocalState, notify: N
   }
 
   const scheme = matchMedia('(prefers-color-scheme: dark)');
-  let schemeNow = currentScheme();
+  // The views are built for a look: the colour scheme, and projector mode (thicker arrows, larger labels).
+  const look = (): string => `${currentScheme()} ${document.documentElement.dataset.projector ?? ''}`;
+  let schemeNow = look();
   const onScheme = (): void => {
-    if (currentScheme() === schemeNow) return;
-    schemeNow = currentScheme();
+    if (look() === schemeNow) return;
+    schemeNow = look();
     teardown();
     tracker = new ResourceTracker();
     view = build();
@@ -173,6 +184,9 @@ function mountView(box: HTMLElement, demo: AnyDemo, local: LocalState, notify: N
     if (last) apply(last.params, last.outputs, last.words);
   };
   scheme.addEventListener('change', onScheme);
+  // The theme the page fixes (theme=, or the reader's choice) changes the scheme too, and projector mode the look.
+  const themeWatch = new MutationObserver(onScheme);
+  themeWatch.observe(document.documentElement, { attributes: true, attributeFilter: ['data-theme', 'data-projector'] });
   const unsubscribeLocal = local.subscribe(() => {
     if (last) apply(last.params, last.outputs, last.words);
   });
@@ -184,16 +198,53 @@ function mountView(box: HTMLElement, demo: AnyDemo, local: LocalState, notify: N
       if (hidden && !panesBox.hidden) concealNote.style.minHeight = `${panesBox.getBoundingClientRect().height}px`;
       panesBox.hidden = hidden;
       concealNote.hidden = !hidden;
-      tools.hidden = hidden || !handles.some((p) => p.handle.canOrbit());
+      showTools();
       if (last) apply(last.params, last.outputs, last.words);
       for (const p of handles) p.handle.request();
     },
     unmount() {
+      full?.dispose();
       scheme.removeEventListener('change', onScheme);
+      themeWatch.disconnect();
       unsubscribeLocal();
       unsubscribe();
       teardown();
       box.replaceChildren();
+    },
+  };
+}
+
+/**
+ * The "Full screen" button: the whole demo (its figure: the view, the controls, the numbers) fills the screen, so
+ * that a lecturer can still move a slider; pressed while it does (Escape leaves too). None where the page may not
+ * go full screen (a frame of another site without allowfullscreen; an iPhone, where only a video may).
+ */
+function fullScreenButton(figure: HTMLElement | null, notify: Notify): { button: HTMLButtonElement; dispose(): void } | null {
+  if (!figure || !document.fullscreenEnabled) return null;
+  const button = h('button', { type: 'button', class: 'action', 'aria-pressed': 'false' }, 'Full screen');
+  const follow = (): void => {
+    const on = document.fullscreenElement === figure;
+    button.setAttribute('aria-pressed', String(on));
+    button.textContent = on ? 'Leave full screen' : 'Full screen';
+  };
+  button.addEventListener('click', () => {
+    const change = document.fullscreenElement === figure ? document.exitFullscreen() : figure.requestFullscreen();
+    change.catch((err: unknown) => notify(`Full screen was refused (${err instanceof Error ? err.message : String(err)}).`, 'warn'));
+  });
+  // A browser leaves full screen on Escape itself; headless Chromium (the tests') does not and hands the key to the
+  // page, which then leaves it, unless the key was for a dialog.
+  const onKey = (event: KeyboardEvent): void => {
+    const inDialog = event.target instanceof Element && !!event.target.closest('dialog[open]');
+    if (event.key === 'Escape' && !event.defaultPrevented && !inDialog && document.fullscreenElement === figure) void document.exitFullscreen();
+  };
+  document.addEventListener('fullscreenchange', follow);
+  document.addEventListener('keydown', onKey);
+  return {
+    button,
+    dispose() {
+      document.removeEventListener('fullscreenchange', follow);
+      document.removeEventListener('keydown', onKey);
+      if (document.fullscreenElement === figure) void document.exitFullscreen();
     },
   };
 }
