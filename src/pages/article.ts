@@ -4,12 +4,15 @@
 // the target of a link into the page at the top while the demos around it mount, and runs the table
 // of contents.
 import { keyboardScrollable, measureScrollable } from '../dom/dom.ts';
+import { buildDisplayControls, startDisplay } from '../ui/display.ts';
 import { progressSummary } from './progress-summary.ts';
 import { contents } from './toc.ts';
 
 const figures = [...document.querySelectorAll<HTMLElement>('figure.demo[data-demo]')];
 const questionBlocks = [...document.querySelectorAll<HTMLElement>('section.questions[data-questions-for]')];
 const search = new URLSearchParams(location.search);
+const displayProblem = startDisplay(search);
+document.querySelector('.site-header')?.append(buildDisplayControls(displayProblem));
 
 function mount(figure: HTMLElement): void {
   if (figure.dataset.mountStarted) return;
@@ -168,8 +171,16 @@ function holdJumps(): void {
   });
 }
 
+/** "?" and the intro's Keys button open the list of keys: its code loads then, and decides (src/ui/keys-dialog.ts
+ * leaves a "?" typed into a field alone). */
+function askForKeys(e: Event): void {
+  const wanted = e instanceof KeyboardEvent ? e.key === '?' : e.target instanceof Element && e.target.closest('[data-keys-help]') !== null;
+  if (wanted) void import('../ui/keys-dialog.ts').then(({ keysHelp }) => keysHelp(e));
+}
+
 contents();
 progressSummary();
+for (const type of ['keydown', 'click'] as const) document.addEventListener(type, askForKeys);
 
 function begin(): void {
   watch();

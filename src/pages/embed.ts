@@ -2,10 +2,12 @@
 // their demos (embed.html?question=<id> or ?questions=<part>, src/pages/embed-questions.ts).
 // An unknown or missing id lists the demos there are, as links.
 import { h } from '../dom/dom.ts';
+import { buildDisplayControls, startDisplay } from '../ui/display.ts';
 import { attachEmbedApi, readParentOrigin } from './embed-api.ts';
 import { DEMO_IDS, isDemoId, loadAllDemos, mountById } from './mount.ts';
 
 const search = new URLSearchParams(location.search);
+const displayProblem = startDisplay(search);
 const id = search.get('demo') ?? '';
 /** The page's root: embed.html has one; the single-file build turns its article page into one. */
 function embedRoot(): HTMLElement {
@@ -18,6 +20,10 @@ function embedRoot(): HTMLElement {
   return root;
 }
 const main = embedRoot();
+// "?" opens the list of keys: its code loads then, and decides (src/ui/keys-dialog.ts leaves a "?" typed into a field alone).
+document.addEventListener('keydown', (e) => {
+  if (e.key === '?') void import('../ui/keys-dialog.ts').then(({ keysHelp }) => keysHelp(e));
+});
 
 async function listDemos(message: string): Promise<void> {
   const demos = await loadAllDemos();
@@ -29,8 +35,11 @@ async function listDemos(message: string): Promise<void> {
   document.title = 'Demos — Quaternions as rotations';
 }
 
+/** The page's look, under what it shows. */
+const addDisplay = (): void => void main.append(buildDisplayControls(displayProblem));
+
 if (search.has('question') || search.has('questions')) {
-  void import('./embed-questions.ts').then(({ embedQuestions }) => embedQuestions(main, search));
+  void import('./embed-questions.ts').then(({ embedQuestions }) => embedQuestions(main, search)).then(addDisplay);
 } else if (isDemoId(id)) {
   const figure = h('figure', { class: 'demo', id: `demo-${id}`, 'data-demo': id });
   main.replaceChildren(figure);
@@ -40,6 +49,7 @@ if (search.has('question') || search.has('questions')) {
     main.setAttribute('aria-label', demo.title);
     if (parent.problem) figure.append(h('p', { class: 'notice notice-warn' }, parent.problem));
     attachEmbedApi(demo, parent.origin);
+    addDisplay();
   });
 } else {
   void listDemos(

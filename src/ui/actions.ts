@@ -1,6 +1,7 @@
 // The buttons of a demo besides its controls: the preset chips, and under the readouts "Reset values",
-// "Copy link" (with a field to copy by hand where the clipboard is refused), and "Embed" in the article
-// or "Open in the full article" in an embed. Presets and reset are the reader's changes, as a control's.
+// "Copy link" (with a field to copy by hand where the clipboard is refused), "Embed" in the article
+// or "Open in the full article" in an embed, and "Keys" (the list of keys). Presets and reset are the
+// reader's changes, as a control's.
 import type { AnyDemo, AnyParams } from '../demos/contract.ts';
 import { defaults } from '../params/schema.ts';
 import type { Store } from '../params/store.ts';
@@ -24,7 +25,7 @@ export function buildPresetBar(demo: AnyDemo, choose: Choose): HTMLElement | nul
 export function buildActions(demo: AnyDemo, page: Page, store: Store<AnyParams>, choose: Choose): HTMLElement {
   const copyButton = h('button', { type: 'button', class: 'action' }, page === 'embed' ? 'Copy link to this view' : 'Copy link');
   const resetButton = h('button', { type: 'button', class: 'action' }, 'Reset values');
-  const actions = h('div', { class: 'demo-actions' }, resetButton, copyButton, page === 'article' ? embedButton(demo, store) : articleLink(demo, store));
+  const actions = h('div', { class: 'demo-actions' }, resetButton, copyButton, page === 'article' ? embedButton(demo, store) : articleLink(demo, store), keysButton());
   const status = h('span', { class: 'copy-status', role: 'status' });
   actions.append(status);
   resetButton.addEventListener('click', () => choose(defaults(demo.params)));
@@ -37,6 +38,15 @@ function embedButton(demo: AnyDemo, store: Store<AnyParams>): HTMLElement {
   const button = h('button', { type: 'button', class: 'action', 'aria-haspopup': 'dialog' }, 'Embed');
   button.addEventListener('click', () => {
     void import('./embed-dialog.ts').then(({ openEmbedDialog }) => openEmbedDialog(demo, store.get(), button));
+  });
+  return button;
+}
+
+/** The Keys button: the list of keys, whose code loads on the first click or "?" (src/ui/keys-dialog.ts). */
+function keysButton(): HTMLElement {
+  const button = h('button', { type: 'button', class: 'action', 'aria-haspopup': 'dialog' }, 'Keys');
+  button.addEventListener('click', () => {
+    void import('./keys-dialog.ts').then(({ openKeysDialog }) => openKeysDialog(button));
   });
   return button;
 }
