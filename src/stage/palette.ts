@@ -43,7 +43,10 @@ export const DARK: Palette = {
   accent: '#3bc9db',
 };
 
+/** The page's scheme: the one its address fixes (the root's data-theme, src/ui/display.ts), else the system's. */
 export function currentScheme(): 'light' | 'dark' {
+  const fixed = globalThis.document?.documentElement?.dataset.theme;
+  if (fixed === 'light' || fixed === 'dark') return fixed;
   return typeof matchMedia === 'function' && matchMedia('(prefers-color-scheme: dark)').matches ? 'dark' : 'light';
 }
 

@@ -3,6 +3,7 @@
 // as the embed page when its address has ?demo=).
 import type { AnyDemo, AnyParams } from '../demos/contract.ts';
 import { queryString, writeUrlParams } from '../params/url.ts';
+import { displayEntries } from './display.ts';
 
 export type Page = 'article' | 'embed';
 
@@ -23,10 +24,12 @@ function pageFile(page: Page, base: string): string {
   return new URL(page === 'embed' ? 'embed.html' : './', url).href;
 }
 
-/** The address that reopens demo `demo` in state `params`: the article at the demo, or the embed page. */
+/** The address that reopens demo `demo` in state `params` (and the page's theme): the article at the demo, or the embed page. */
 export function linkFor(demo: AnyDemo, params: Readonly<AnyParams>, page: Page, base: string): string {
   const search = new URLSearchParams();
   if (page === 'embed') search.set('demo', demo.id);
   writeUrlParams(demo.params, params, search, urlPrefix(demo.id, page));
+  // The page's look goes with the link (and so with an embed code): a fixed theme stays fixed.
+  for (const [k, v] of displayEntries()) search.set(k, v);
   return `${pageFile(page, base)}${queryString(search)}${page === 'article' ? `#demo-${demo.id}` : ''}`;
 }

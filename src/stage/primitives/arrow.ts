@@ -1,6 +1,7 @@
 // An arrow from one point to another: a cylinder shaft and a cone head, unlit, with an optional letter beyond
 // its tip (anchored to the tip, so that the label layout keeps it off the head). The tip is marked for the label
 // placement, so that no other label covers it.
+import { PROJECTOR_ARROW, projectorOn } from '../projector.ts';
 import { ConeGeometry, Group, Mesh } from 'three';
 import type { MeshBasicMaterial, Sprite } from 'three';
 import type { Vec3 } from '../../math/index.ts';
@@ -28,9 +29,10 @@ export class Arrow extends Group {
 
   constructor(track: Track, color: string, options: ArrowOptions = {}) {
     super();
-    const radius = options.radius ?? 0.025;
+    const thick = projectorOn() ? PROJECTOR_ARROW : 1;
+    const radius = (options.radius ?? 0.025) * thick;
     this.headLength = options.headLength ?? 0.16;
-    const headRadius = options.headRadius ?? radius * 2.8;
+    const headRadius = options.headRadius !== undefined ? options.headRadius * thick : radius * 2.8;
     this.material = flatMaterial(track, color, options.opacity);
     const shaftGeometry = unitShaft(track, radius);
     const headGeometry = track(new ConeGeometry(headRadius, this.headLength, 24, 1));

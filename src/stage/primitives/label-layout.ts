@@ -3,6 +3,7 @@
 // partly out of it, or out of it while what it names is in it. textLabel (text-label.ts) runs keepReadable from each
 // label's onBeforeRender; the functions read the label's matrices and the camera's, and change only the label's scale
 // and this draw's matrix.
+import { PROJECTOR_LABEL, projectorOn } from '../projector.ts';
 import { Vector3, Vector4 } from 'three';
 import type { Camera, Object3D, Sprite, WebGLRenderer } from 'three';
 
@@ -72,7 +73,8 @@ export function keepReadable(sprite: Sprite, renderer: WebGLRenderer, camera: Ca
   if (!(w > 0) || !(worldHeight > 0)) return;
   renderer.getCurrentViewport(labelViewport);
   const devicePx = (worldHeight * (p[5]) * labelViewport.w) / (2 * w);
-  const minPx = ((MIN_LABEL_CSS_PX * (LABEL_FONT_PX + LABEL_PAD_PX)) / LABEL_FONT_PX) * renderer.getPixelRatio();
+  const minCss = MIN_LABEL_CSS_PX * (projectorOn() ? PROJECTOR_LABEL : 1);
+  const minPx = ((minCss * (LABEL_FONT_PX + LABEL_PAD_PX)) / LABEL_FONT_PX) * renderer.getPixelRatio();
   const boost = devicePx < minPx ? minPx / devicePx : 1;
   if (boost !== 1 || boostNow !== 1) {
     sprite.scale.set(baseX * boost, baseY * boost, 1);
