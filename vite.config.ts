@@ -150,6 +150,8 @@ export const DEMO_PARTS: Readonly<Record<string, string>> = {
   'gimbal-lock': 'beyond', interpolation: 'beyond', composition: 'beyond', hypersphere: 'beyond',
 };
 const DEMO_FILE = /[\\/]src[\\/]demos[\\/]([a-z-]+)[\\/]([\w.-]+)$/;
+const CORE_CODE = /[\\/]src[\\/](math|tex|params)[\\/]|[\\/]src[\\/]demos[\\/](common[\\/]|contract\.ts$)/;
+const VIEW_CODE = /[\\/]node_modules[\\/]three[\\/]|[\\/]src[\\/]stage[\\/]/;
 const QUESTION_PART = /[\\/]src[\\/]questions[\\/](s[1-7])\.ts$/;
 const QUESTION_PROGRESS = /[\\/]src[\\/](ui[\\/]progress|questions[\\/]seed|pages[\\/]progress-summary)\.ts$/;
 // Not src/questions/index.ts, which imports every part at once (the embed and instructors' pages use it).
@@ -174,6 +176,13 @@ const DEMO_GROUPS = [
       if (QUESTION_PROGRESS.test(id)) return 'questions-progress';
       return QUESTION_CODE.test(id) ? 'questions' : null;
     },
+    includeDependenciesRecursively: false,
+  },
+  {
+    // What every demo's model needs (the math, the typesetter, the parameters, the demos' shared words and forms)
+    // in one chunk, and three.js with the stage in one more: gzip packs each far better as one text than as a dozen
+    // small files (measured: 18.0 KB as ten files, 15.9 KB as one; 148.3 KB as seven, 146.7 KB as one).
+    name: (id: string): string | null => (CORE_CODE.test(id) ? 'core' : VIEW_CODE.test(id) ? 'three' : null),
     includeDependenciesRecursively: false,
   },
 ];
