@@ -151,7 +151,8 @@ export async function mountDemo(container: HTMLElement, demo: AnyDemo, options: 
     conceal(next) {
       hidden = next;
       summary.classList.toggle('demo-summary--concealed', !!next?.sentence);
-      if (panel) panel.element.hidden = !!next?.panel;
+      // A panel's own display rule may outrank [hidden]: a class hides it whatever its CSS (questions.css).
+      panel?.element.classList.toggle('demo-panel--concealed', !!next?.panel);
       panelNote.hidden = !(panel && next?.panel);
       view.conceal(!!next?.view);
       showInView(store.get());

@@ -105,6 +105,8 @@ test('in the article: predict then reveal in two demos, a wrong then a right ans
   await q3.locator('input').press('Enter');
   await expect(q3.locator('.question-feedback')).toContainText(`✗ ${otherOrder.feedback}`);
   await expect(page.locator('#demo-hamilton-product .readout-concealed').first()).toBeVisible();
+  await expect(page.locator('#demo-hamilton-product .hp-panel')).toBeHidden();
+  await expect(page.locator('#demo-hamilton-product .demo-concealed-note')).toBeVisible();
   await q3.locator('input').fill(typed(field.expected, 'quaternion', 3));
   await q3.getByRole('button', { name: 'Check' }).click();
   await expect(q3.locator('.question-feedback')).toContainText('✓');
@@ -224,6 +226,11 @@ test('with storage blocked, as in a sandboxed or private frame: the question wor
   await q.getByRole('button', { name: 'Check' }).click();
   await expect(q.locator('.question-feedback')).toContainText('✓');
   await expect(page.locator('.questions-seed')).toContainText(`seed ${SEED}`);
+  // A prediction alone in a frame: the demo is set at once, and its table (which would give the answer) is hidden,
+  // whatever the table's own display rule.
+  await page.goto(`embed.html?question=s2-unit-product&seed=${SEED}`);
+  await expect(page.locator('.demo-concealed-note')).toBeVisible();
+  await expect(page.locator('.ijk-panel')).toBeHidden();
   await page.goto('embed.html?question=no-such-question');
   await expect(page.locator('.notice-warn')).toContainText('There is no question called “no-such-question”');
   await page.goto('embed.html?question=s2-inverse&seed=abc');
