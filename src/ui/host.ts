@@ -151,8 +151,9 @@ export async function mountDemo(container: HTMLElement, demo: AnyDemo, options: 
     conceal(next) {
       hidden = next;
       summary.classList.toggle('demo-summary--concealed', !!next?.sentence);
-      // A panel's own display rule may outrank [hidden]: a class hides it whatever its CSS (questions.css).
-      panel?.element.classList.toggle('demo-panel--concealed', !!next?.panel);
+      // A class hides the panel whatever its own display rule, and the presets, whose names can state a result ("ki = j").
+      panel?.element.classList.toggle('demo-part--concealed', !!next?.panel);
+      presets?.classList.toggle('demo-part--concealed', next !== null);
       panelNote.hidden = !(panel && next?.panel);
       view.conceal(!!next?.view);
       showInView(store.get());

@@ -226,11 +226,12 @@ test('with storage blocked, as in a sandboxed or private frame: the question wor
   await q.getByRole('button', { name: 'Check' }).click();
   await expect(q.locator('.question-feedback')).toContainText('✓');
   await expect(page.locator('.questions-seed')).toContainText(`seed ${SEED}`);
-  // A prediction alone in a frame: the demo is set at once, and its table (which would give the answer) is hidden,
-  // whatever the table's own display rule.
+  // A prediction alone in a frame: the demo is set at once, and its table and presets (which would give the answer)
+  // are hidden, whatever the table's own display rule.
   await page.goto(`embed.html?question=s2-unit-product&seed=${SEED}`);
   await expect(page.locator('.demo-concealed-note')).toBeVisible();
   await expect(page.locator('.ijk-panel')).toBeHidden();
+  await expect(page.getByRole('button', { name: 'ki = j' })).toBeHidden();
   await page.goto('embed.html?question=no-such-question');
   await expect(page.locator('.notice-warn')).toContainText('There is no question called “no-such-question”');
   await page.goto('embed.html?question=s2-inverse&seed=abc');
