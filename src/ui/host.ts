@@ -152,8 +152,7 @@ export async function mountDemo(container: HTMLElement, demo: AnyDemo, options: 
       hidden = next;
       summary.classList.toggle('demo-summary--concealed', !!next?.sentence);
       // A class hides the panel whatever its own display rule, and the presets, whose names can state a result ("ki = j").
-      panel?.element.classList.toggle('demo-part--concealed', !!next?.panel);
-      presets?.classList.toggle('demo-part--concealed', next !== null);
+      for (const [part, on] of [[panel?.element, !!next?.panel], [presets, next !== null]] as const) part?.classList.toggle('demo-part--concealed', on);
       panelNote.hidden = !(panel && next?.panel);
       view.conceal(!!next?.view);
       showInView(store.get());
