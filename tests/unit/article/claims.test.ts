@@ -1010,11 +1010,13 @@ const CLAIMS: Record<string, Claim[]> = {
             expect(dist(A, negate(B))).toBeLessThan(dist(A, B));
             expect(sameRotation(slerp(A, B, 1), B, 1e-9)).toBe(true);
             // Along the short arc towards −B: the 4D angle walked by t is t times the angle from A to −B (< 90°).
-            const omega = Math.acos(-d), s = slerp(A, B, t);
+            const omega = Math.acos(Math.min(1, -d)), s = slerp(A, B, t); // -d can round past 1 when A = -B
             const walked = Math.acos(Math.min(1, A[0] * s[0] + A[1] * s[1] + A[2] * s[2] + A[3] * s[3]));
             expect(walked).toBeCloseTo(t * omega, 6);
             expect(radToDeg(2 * omega)).toBeLessThan(180);
           }),
+          // The edge a random run once found: B = -A exactly, where A·B rounds to just below -1.
+          { examples: [[[0.7071067811865476, -0.408248290463863, 0.408248290463863, -0.408248290463863], [-0.7071067811865475, 0.4082482904638631, -0.4082482904638631, 0.4082482904638631], 0.01]] },
         ),
     },
     {
