@@ -148,63 +148,14 @@ test('without WebGL, every page shows its fallback, the numbers follow the contr
 
 const ROUNDS = 10;
 
-interface HeapSnapshot {
-  snapshot: { meta: { node_fields: string[]; node_types: [string[]]; edge_fields: string[]; edge_types: [string[]] } };
-  nodes: number[];
-  edges: number[];
-  strings: string[];
-}
-
+/** What the page holds, from the browser's own counters after a full garbage collection. */
 interface HeapCensus {
-  /** Bytes of everything the page holds, but V8's compiled code. */
-  bytes: number;
-  /** DOM nodes held out of the document, other than canvases (three.js draws labels on those). */
-  detached: number;
-  /** Event listeners registered on anything held. */
+  /** DOM nodes alive, in the document or out of it. */
+  nodes: number;
+  /** Event listeners registered from script, on anything alive. */
   listeners: number;
-}
-
-/**
- * What the page holds: everything reachable from the heap's roots, walked without passing through
- * Blink's layout objects. Those are the browser's cache of the last layout, not the page's: after a
- * remount, a figure in a section the browser has not laid out again (content-visibility: auto) keeps
- * its old layout, whose positioned boxes point into the old demo's DOM (seen in the headless shell,
- * 9 MB at most, one generation, until the next layout). The compiled code is left out too: it grows
- * for many rounds as the JIT warms up (measured: 0.7 MB over ten rounds), which is not a leak.
- */
-function census(snap: HeapSnapshot): HeapCensus {
-  const { node_fields: nf, node_types, edge_fields: ef, edge_types } = snap.snapshot.meta;
-  const [W, EW] = [nf.length, ef.length];
-  const [TYPE, NAME, SIZE, EDGES, DETACHED] = ['type', 'name', 'self_size', 'edge_count', 'detachedness'].map((f) => nf.indexOf(f)) as [number, number, number, number, number];
-  const [ETYPE, TO] = [ef.indexOf('type'), ef.indexOf('to_node')];
-  const [CODE, NATIVE] = [node_types[0].indexOf('code'), node_types[0].indexOf('native')];
-  const [WEAK, SHORTCUT] = [edge_types[0].indexOf('weak'), edge_types[0].indexOf('shortcut')];
-  if (DETACHED < 0) throw new Error('this browser\'s heap snapshots do not say which DOM nodes are detached');
-  const count = snap.nodes.length / W;
-  const firstEdge = new Uint32Array(count + 1);
-  for (let i = 0; i < count; i++) firstEdge[i + 1] = firstEdge[i]! + snap.nodes[i * W + EDGES]! * EW;
-  const seen = new Uint8Array(count);
-  const queue = [0];
-  seen[0] = 1;
-  const held: HeapCensus = { bytes: 0, detached: 0, listeners: 0 };
-  for (let h = 0; h < queue.length; h++) {
-    const i = queue[h]!;
-    if (snap.nodes[i * W + TYPE] !== CODE) held.bytes += snap.nodes[i * W + SIZE]!;
-    const name = snap.strings[snap.nodes[i * W + NAME]!]!;
-    if (snap.nodes[i * W + DETACHED] === 2 && !name.startsWith('<canvas')) held.detached++;
-    if (name === 'blink::RegisteredEventListener') held.listeners++;
-    if (snap.nodes[i * W + TYPE] === NATIVE && /^blink::(Layout|Physical)/.test(name)) continue;
-    for (let e = firstEdge[i]!; e < firstEdge[i + 1]!; e += EW) {
-      const type = snap.edges[e + ETYPE];
-      if (type === WEAK || type === SHORTCUT) continue;
-      const to = snap.edges[e + TO]! / W;
-      if (!seen[to]) {
-        seen[to] = 1;
-        queue.push(to);
-      }
-    }
-  }
-  return held;
+  /** Bytes of the JavaScript heap and of Blink's heap (the DOM, layout, canvases' wrappers) together. */
+  bytes: number;
 }
 
 /** Non-background pixels inside each visible pane, from a screenshot. */
@@ -249,13 +200,12 @@ test('ten unmounts and remounts of every demo: three.js counts and DOM counts re
       void document.body.offsetHeight;
       for (const s of sections) s.style.contentVisibility = '';
     });
+    // Counters, not a heap snapshot: a snapshot of this page is 60 MB of JSON and took 25 s each (two per run);
+    // the counters say the same things (nodes, listeners, bytes) after the same collection, in milliseconds.
     await cdp.send('HeapProfiler.collectGarbage');
-    const chunks: string[] = [];
-    const onChunk = (e: { chunk: string }): void => void chunks.push(e.chunk);
-    cdp.on('HeapProfiler.addHeapSnapshotChunk', onChunk);
-    await cdp.send('HeapProfiler.takeHeapSnapshot', { reportProgress: false });
-    cdp.off('HeapProfiler.addHeapSnapshotChunk', onChunk);
-    return census(JSON.parse(chunks.join('')) as HeapSnapshot);
+    const dom = await cdp.send('Memory.getDOMCounters');
+    const use = await cdp.send('Runtime.getHeapUsage');
+    return { nodes: dom.nodes, listeners: dom.jsEventListeners, bytes: use.usedSize + use.embedderHeapUsedSize };
   };
   const cycle = async (): Promise<void> => {
     await page.evaluate(async (list) => {
@@ -283,13 +233,13 @@ test('ten unmounts and remounts of every demo: three.js counts and DOM counts re
   const endMemory = await memory();
   expect(endMemory.geometries, 'the views on screen drew, and uploaded their geometries').toBeGreaterThan(1);
   const end = await heap();
-  console.log(`leaks: ${ids.length} demos remounted ${ROUNDS} times between the counts: detached DOM nodes (not canvases) ${start.detached} → ${end.detached}, event listeners ${start.listeners} → ${end.listeners}`);
-  console.log(`leaks: geometries ${startMemory.geometries} → ${endMemory.geometries}, textures ${startMemory.textures} → ${endMemory.textures}, heap without code ${(start.bytes / 1e6).toFixed(2)} MB → ${(end.bytes / 1e6).toFixed(2)} MB`);
-  expect(end.detached, 'detached DOM nodes kept').toBeLessThanOrEqual(start.detached);
+  console.log(`leaks: ${ids.length} demos remounted ${ROUNDS} times between the counts: DOM nodes ${start.nodes} → ${end.nodes}, event listeners ${start.listeners} → ${end.listeners}`);
+  console.log(`leaks: geometries ${startMemory.geometries} → ${endMemory.geometries}, textures ${startMemory.textures} → ${endMemory.textures}, heap (JavaScript and Blink) ${(start.bytes / 1e6).toFixed(2)} MB → ${(end.bytes / 1e6).toFixed(2)} MB`);
+  expect(end.nodes, 'DOM nodes kept').toBeLessThanOrEqual(start.nodes);
   expect(end.listeners, 'event listeners').toBeLessThanOrEqual(start.listeners);
   expect(endMemory.geometries).toBeLessThanOrEqual(startMemory.geometries);
   expect(endMemory.textures).toBeLessThanOrEqual(startMemory.textures);
-  expect(end.bytes, 'heap without code').toBeLessThanOrEqual(start.bytes * 1.1);
+  expect(end.bytes, 'heap').toBeLessThanOrEqual(start.bytes * 1.1);
 
   // Context loss on this page of many views, with the two views of composition on screen: a notice,
   // then after the restore every visible view draws again (checked by pixels).
