@@ -10,7 +10,7 @@ async function axeBothSchemes(page: Page, what: string): Promise<void> {
   await page.emulateMedia({ colorScheme: 'light' });
   await axe(page, `${what} (light)`);
   await page.emulateMedia({ colorScheme: 'dark' });
-  await axe(page, `${what} (dark)`, true);
+  await axe(page, `${what} (dark)`, { coloursOnly: true });
 }
 
 /**

@@ -126,7 +126,7 @@ test('the article scrolled through: weight within budget, one WebGL2 context, dr
   });
   await axe(page, 'the article (light)');
   await page.emulateMedia({ colorScheme: 'dark' });
-  await axe(page, 'the article (dark)', true);
+  await axe(page, 'the article (dark)', { coloursOnly: true });
   await page.evaluate(() => {
     for (const s of document.querySelectorAll<HTMLElement>('main > section')) s.style.contentVisibility = '';
   });

@@ -25,7 +25,7 @@ test('theme= fixes the colours against the system, in the page and the 3D view; 
   await expect.poll(() => axisPixels(dark, LIGHT.x)).toBeGreaterThan(20);
   // (A light red's antialiased edge on white comes near the dark scheme's red in a few pixels: far fewer.)
   expect(await axisPixels(dark, DARK.x)).toBeLessThan((await axisPixels(dark, LIGHT.x)) / 5);
-  await axe(dark, 'the embed with theme=light on a dark system', true);
+  await axe(dark, 'the embed with theme=light on a dark system', { coloursOnly: true });
   await dark.close();
 
   // A light system with theme=dark, and the control back to the system's.
@@ -35,7 +35,7 @@ test('theme= fixes the colours against the system, in the page and the 3D view; 
   expect(await background(light)).toBe('rgb(24, 27, 33)');
   await expect.poll(() => axisPixels(light, DARK.x)).toBeGreaterThan(20);
   expect(await axisPixels(light, LIGHT.x)).toBeLessThan((await axisPixels(light, DARK.x)) / 5);
-  await axe(light, 'the embed with theme=dark on a light system', true);
+  await axe(light, 'the embed with theme=dark on a light system', { coloursOnly: true });
   const article = light.getByRole('link', { name: 'Open in the full article' });
   await expect(article).toHaveAttribute('href', /[?&]theme=dark/);
   await light.getByLabel('Colours').selectOption('auto');
@@ -67,7 +67,7 @@ test('projector=1: a quarter larger type, thicker arrows in the views, axe colou
   await waitForPane(page, 'rotate-vector/main');
   expect(await rootSize()).toBeGreaterThanOrEqual(normal.size * 1.25 - 0.01);
   await expect.poll(inked, { message: 'the rotated vector drawn thicker' }).toBeGreaterThan(normal.ink * 1.3);
-  await axe(page, 'the embed in projector mode', true);
+  await axe(page, 'the embed in projector mode', { coloursOnly: true });
   await expect(page.getByRole('link', { name: 'Open in the full article' })).toHaveAttribute('href', /[?&]projector=1/);
   await page.getByLabel('Projector: large type and lines').uncheck();
   expect(page.url()).not.toContain('projector=');

@@ -113,7 +113,13 @@ test('in the article: predict then reveal in two demos, a wrong then a right ans
   await expect(q3.locator('.question-status')).toHaveText('Answered: right after 2 tries.');
   await expect(q3.locator('.question-solution')).toBeVisible();
   await expect(page.locator('#demo-hamilton-product .readout-concealed')).toHaveCount(0);
-  await axe(page, 'the article with questions answered and unanswered');
+  // Every rule on what this test changed (the question blocks near the screen and the demos they set), the rest of
+  // the article's markup being checked with every rule in budgets.spec.ts; and, on the whole page before every demo
+  // is mounted, the rule that found two wide equations of §6 without a tab stop on the first load.
+  await axe(page, 'the article with questions answered and unanswered', {
+    include: ['section.questions[data-mount-started]', '#demo-rotate-vector', '#demo-double-cover', '#demo-hamilton-product'],
+    wholePage: ['scrollable-region-focusable'],
+  });
 
   // ---- progress: kept across a reload (in the card and in the contents), then forgotten
   await page.reload();
