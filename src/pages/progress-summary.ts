@@ -42,10 +42,14 @@ export function progressSummary(): void {
   nav.append(h('div', { class: 'toc-progress' }, h('p', { class: 'toc-progress-title' }, 'Your answers'), line, reset, said));
 
   const rightOf = (ids: readonly string[]): number => ids.filter((id) => allAnswers()[id]?.[seed]?.correct).length;
+  // The single file is also the SCORM package's launch file (scripts/build-scorm.mjs): there this count goes to the
+  // LMS too, where one provides the SCORM API (scorm.ts). The folder build has no LMS to tell, and no such code.
+  const lms = import.meta.env.MODE === 'single' ? import('./scorm.ts').then(({ connectLms }) => connectLms()) : null;
   function show(): void {
     const right = parts.reduce((n, p) => n + rightOf(p.ids), 0);
     for (const p of parts) p.score.textContent = `${rightOf(p.ids)}/${p.ids.length}`;
     line.textContent = `${right} of ${total} questions answered right${kept ? ', kept in this browser only.' : '. This browser does not let the page keep them.'}`;
+    void lms?.then((report) => report?.(right, total));
   }
   let armed = 0;
   reset.addEventListener('click', () => {
