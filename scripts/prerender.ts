@@ -5,6 +5,9 @@
 //   <ol class="errata-list"></ol>                         the list of them all, each linking to its note
 // puts a block for its questions (src/questions) after each demo that has some, for the article's script to fill:
 //   <section class="questions" data-questions-for="<demo>" data-section="s4" data-questions="<id> <id>">
+// writes every demo's outputs (the fields the host-page API posts), from the demos' own compute(), where the
+// instructors' page asks for them:
+//   <div class="outputs-catalogue"></div>
 // writes the table of contents from the article's own headings where the page asks for it:
 //   <!-- contents -->   (each h3 without an id gets one, for the contents to link to)
 // and typesets TeX as MathML with the site's own typesetter (src/tex/index.ts, the one the live
@@ -14,6 +17,8 @@
 import { readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { runnerImport, type Plugin } from 'vite';
+import type { AnyDemo, AnyParams, OutputValue } from '../src/demos/contract.ts';
+import { defaults } from '../src/params/schema.ts';
 import type { QuestionDef } from '../src/questions/types.ts';
 import { ERRATA, type Erratum } from '../src/demos/errata/notes.ts';
 import { LIVE_ITEMS } from '../src/demos/errata/data.ts';
@@ -95,6 +100,125 @@ export function addQuestionBlocks(html: string, questions: readonly QuestionDef[
     <p class="questions-loading">${count} on this demo, with your own numbers: they load as you reach them.</p>
   </section>`;
   });
+}
+
+const ALL_DEMOS = 'virtual:quaternion-explainer-all-demos';
+
+/**
+ * The demos' models, read through Vite's module runner for the same reason as the questions. The registry loads
+ * them by import(), which the runner can follow only while it is open: a module of the plugin's own awaits them all.
+ */
+export async function loadDemos(srcRoot: string): Promise<readonly AnyDemo[]> {
+  const registry = JSON.stringify(resolve(srcRoot, 'demos/registry.ts'));
+  const allDemos: Plugin = {
+    name: 'quaternion-explainer:all-demos',
+    resolveId: (id) => (id === ALL_DEMOS ? `\0${ALL_DEMOS}` : null),
+    load: (id) => (id === `\0${ALL_DEMOS}` ? `import { loadAllDemos } from ${registry};\nexport const demos = await loadAllDemos();` : null),
+  };
+  const { module } = await runnerImport<{ demos: AnyDemo[] }>(ALL_DEMOS, { configFile: false, logLevel: 'warn', plugins: [allDemos] });
+  return module.demos;
+}
+
+const OUTPUTS_MARK = '<div class="outputs-catalogue"></div>';
+
+/**
+ * What the fields of the two demos the example course page drives mean. The other demos' fields are listed with
+ * their kind and value only: they are the values each demo's readouts and view are drawn from.
+ */
+export const OUTPUT_MEANINGS: Readonly<Record<string, Readonly<Record<string, string>>>> = {
+  'rotate-vector': {
+    q: 'The quaternion Q = cos(θ/2) + u sin(θ/2) of the turn θ about the unit axis u, scalar first.',
+    w: 'The rotated vector: Q v Q*, or Q* v Q with operator=q*vq.',
+    unitAxis: 'The axis u, normalised.',
+    halfAngle: 'Half the turn, θ/2, in degrees: the angle in Q (the paper’s α).',
+    turn: 'The turn θ in degrees: the angle parameter, or twice it in the paper’s encoding.',
+    axisImage: 'The unit axis put through the same operator: it comes back unchanged.',
+    vAcross: 'The part of v across the axis, v − (u·v)u.',
+    leftSquared: 'The square of the left factor (Q, or Q* for Q* v Q), scalar first.',
+    wAcross: 'The part of v across the axis multiplied by that square (§4’s proof): the part of w across the axis.',
+  },
+  'matrix-form': {
+    q: 'The quaternion Q = cos(θ/2) + u sin(θ/2), scalar first.',
+    matrix: 'The 3×3 matrix M(Q) of v ↦ Q v Q* (eq. 11, corrected), row by row.',
+    w: 'The turned vector: matrix times v, or transposed times v when transpose is on.',
+    unitAxis: 'The axis u, normalised.',
+    glMatrix: 'Eq. 1’s (glRotated’s) matrix R_u(θ) for the same axis and angle, row by row: equal to matrix up to rounding.',
+    maxDiff: 'The largest entry of |M(Q) − R_u(θ)|: 0 up to rounding.',
+    paperMatrix: 'The final matrix of §5 written the paper’s way (2q0² − 1 + 2q1², …, its row 1, column 3 corrected), row by row.',
+    transposed: 'The transpose of matrix, row by row: the matrix of Q* v Q, the turn by −θ.',
+    applied: 'The matrix applied to v: matrix, or transposed when transpose is on.',
+    t1: 'Eq. 10’s first term, v(2q0² − 1), with Q (Q* when transpose is on).',
+    t2: 'Eq. 10’s second term, 2(q⃗·v)q⃗.',
+    t3: 'Eq. 10’s third term, 2q0(q⃗×v).',
+    afterT1: 'Where the second term’s arrow starts: t1.',
+    afterT2: 'Where the third term’s arrow starts: t1 + t2.',
+    sumError: 'The largest entry of |t1 + t2 + t3 − w|: 0 up to rounding.',
+    sandwichError: 'The largest entry of |Q v Q* − w| (Q* v Q for the transpose), with quaternion products: 0 up to rounding.',
+    inverseError: 'The largest entry of |M Mᵀ − I|: the transpose is the inverse, 0 up to rounding.',
+    transposeVsOpposite: 'The largest entry of |Mᵀ − R_u(−θ)|: the transpose is eq. 1’s matrix for the opposite angle, 0 up to rounding.',
+  },
+};
+
+function escapeHtml(s: string): string {
+  return s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
+}
+
+/** A field's kind in words: "4 numbers", "a number", "true or false", "text". */
+function kindWords(v: OutputValue): string {
+  if (v === null) return 'null';
+  if (Array.isArray(v)) return `${v.length} number${v.length === 1 ? '' : 's'}`;
+  return typeof v === 'number' ? 'a number' : typeof v === 'boolean' ? 'true or false' : 'text';
+}
+
+/** A value as the API posts it: every digit a number has (none rounded), a long list cut after its first numbers. */
+function valueText(v: OutputValue): string {
+  if (!Array.isArray(v)) return typeof v === 'string' ? JSON.stringify(v) : String(v);
+  const nums = v as readonly number[];
+  return nums.length > 9 ? `[${nums.slice(0, 6).map(String).join(', ')}, … ${nums.length - 6} more]` : `[${nums.map(String).join(', ')}]`;
+}
+
+/** The demo's example state, as its card on the instructors' page shows it: its first preset. */
+export function exampleParams(demo: AnyDemo): AnyParams {
+  return { ...defaults(demo.params), ...(demo.presets?.[0]?.params ?? {}) } as AnyParams;
+}
+
+/** Each field of a demo's outputs: its kinds over the defaults and every preset, and its value in the example state. */
+export function outputFields(demo: AnyDemo): { name: string; kinds: string[]; example: OutputValue }[] {
+  const states = [exampleParams(demo), defaults(demo.params) as AnyParams, ...(demo.presets ?? []).map((p) => ({ ...defaults(demo.params), ...p.params }) as AnyParams)];
+  const results = states.map((p) => demo.compute(p));
+  const names = [...new Set(results.flatMap((r) => Object.keys(r)))];
+  return names.map((name) => ({
+    name,
+    kinds: [...new Set(results.flatMap((r) => (name in r ? [kindWords(r[name]!)] : [])))],
+    example: results[0]![name] ?? null,
+  }));
+}
+
+/** The table of one demo's outputs, folded under its id. */
+function outputsTable(demo: AnyDemo): string {
+  const meanings = OUTPUT_MEANINGS[demo.id] ?? {};
+  const fields = outputFields(demo);
+  const rows = fields.map(
+    (f) =>
+      `<tr><th scope="row"><code>${escapeHtml(f.name)}</code></th><td>${f.kinds.join(', or ')}</td><td>${escapeHtml(meanings[f.name] ?? '')}</td><td><code>${escapeHtml(valueText(f.example))}</code></td></tr>`,
+  );
+  return `<details class="outputs-demo" id="outputs-${demo.id}">
+          <summary><code>${demo.id}</code>: ${fields.length} fields</summary>
+          <div class="table-scroll" role="region" aria-label="Outputs of ${demo.id}" tabindex="0">
+            <table class="param-table">
+              <thead><tr><th scope="col">Field</th><th scope="col">Kind</th><th scope="col">Meaning</th><th scope="col">In the example state</th></tr></thead>
+              <tbody>
+                ${rows.join('\n                ')}
+              </tbody>
+            </table>
+          </div>
+        </details>`;
+}
+
+/** Every demo's outputs, in place of the page's marker. */
+export function addOutputsCatalogue(html: string, demos: readonly AnyDemo[]): string {
+  if (!html.includes(OUTPUTS_MARK)) return html;
+  return html.replace(OUTPUTS_MARK, `<div class="outputs-catalogue">\n        ${demos.map(outputsTable).join('\n        ')}\n      </div>`);
 }
 
 const CONTENTS_MARK = '<!-- contents -->';
@@ -202,6 +326,7 @@ export function typesetTex(html: string): string {
 export function prerender(srcRoot: string): Plugin {
   let watched: string[] = [];
   let questions: Promise<readonly QuestionDef[]> | null = null;
+  let demos: Promise<readonly AnyDemo[]> | null = null;
   return {
     name: 'quaternion-explainer:prerender',
     transformIndexHtml: {
@@ -210,7 +335,8 @@ export function prerender(srcRoot: string): Plugin {
         const { html: expanded, files } = expandIncludes(html, srcRoot);
         watched = files;
         questions ??= loadQuestions(srcRoot);
-        return typesetTex(addContents(addQuestionBlocks(expanded, await questions)));
+        const withOutputs = expanded.includes(OUTPUTS_MARK) ? addOutputsCatalogue(expanded, await (demos ??= loadDemos(srcRoot))) : expanded;
+        return typesetTex(addContents(addQuestionBlocks(withOutputs, await questions)));
       },
     },
     configureServer(server) {

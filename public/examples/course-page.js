@@ -1,6 +1,8 @@
 // The example course page's own script: it drives the two embedded demos through their
 // postMessage API (protocol 1) and shows what they answer, and keeps the score of the embedded
-// question from its answer messages. Written as a course author would.
+// question from its answer messages. Written as a course author would, the safe way: each frame's address
+// names this page's origin (parentOrigin), messages go to the frame's own origin (never '*'), the buttons wait
+// for the demo's ready, and what is shown is read from the demo's state.
 'use strict';
 
 const PREFIX = 'quaternion-explainer:';
@@ -10,8 +12,15 @@ function frameById(id) {
   return document.getElementById(id);
 }
 
+// The origin a frame's page comes from: messages go to it only, and a message claiming to be from the frame must
+// come from there too. A page opened from disk has the opaque origin "null", which postMessage cannot name.
+function frameOrigin(frame) {
+  return new URL(frame.src, location.href).origin;
+}
+
 function send(frame, message) {
-  frame.contentWindow.postMessage({ ...message, id: nextId++ }, '*');
+  const origin = frameOrigin(frame);
+  frame.contentWindow.postMessage({ ...message, id: nextId++ }, origin === 'null' ? '*' : origin);
 }
 
 function round(n) {
@@ -54,11 +63,12 @@ document.addEventListener('click', (event) => {
 // A frame's buttons wait for its demo to say it is ready.
 for (const button of document.querySelectorAll('button[data-frame]')) button.disabled = true;
 
-// The question's frame gets its address here: with parentOrigin, the frame takes messages from this page's origin
-// only and sends its own (answers included) to it only. A page opened from a file has no origin to name.
+// Each frame gets its address here: with parentOrigin, the frame takes messages from this page's origin only and
+// sends its own (answers included) to it only. Opened from disk, this page's origin is "null", which the frame accepts
+// as parentOrigin=null.
 for (const frame of document.querySelectorAll('iframe[data-embed]')) {
   const url = new URL(frame.dataset.embed, location.href);
-  if (location.origin !== 'null') url.searchParams.set('parentOrigin', location.origin);
+  url.searchParams.set('parentOrigin', location.origin);
   frame.src = url.href;
 }
 
@@ -91,11 +101,6 @@ function recordAnswer(data) {
   document.getElementById('score-status').textContent = data.question + ': ' + (correct ? 'right' : 'not yet right') + ' after ' + tries(data.attempts);
 }
 
-// The origin a frame's page comes from: a message claiming to be from the frame must come from there too.
-function frameOrigin(frame) {
-  return new URL(frame.src, location.href).origin;
-}
-
 window.addEventListener('message', (event) => {
   const data = event.data;
   if (!data || typeof data.type !== 'string' || !data.type.startsWith(PREFIX)) return;
@@ -105,11 +110,13 @@ window.addEventListener('message', (event) => {
     if (!isAnswer(data)) return;
     recordAnswer(data);
   }
+  // The buttons wait for the demo: a message sent before its frame has loaded would be lost.
   if (data.type === PREFIX + 'ready') {
     for (const button of document.querySelectorAll(`button[data-frame="${frame.id}"]`)) button.disabled = false;
   }
+  // What is shown is what the demo says: ready and state carry its outputs, error says what was refused.
   const out = document.getElementById('out-' + frame.id);
-  if (out && data.type !== PREFIX + 'ready') out.textContent = describe(data);
+  if (out) out.textContent = describe(data);
   const item = document.createElement('li');
   item.textContent = frame.id + ' → ' + data.type.slice(PREFIX.length) + ': ' + describe(data);
   const log = document.getElementById('log');

@@ -9,7 +9,8 @@ import { readerSeed } from '../ui/progress.ts';
 import { mountQuestionBlock, type QuestionBlock } from '../ui/question-block.ts';
 import type { AnswerReport } from '../ui/question.ts';
 import type { MountedDemo } from '../ui/demo-api.ts';
-import { attachEmbedApi, readParentOrigin, type QuestionsApi } from './embed-api.ts';
+import { createNotices, noticeTexts } from '../ui/notices.ts';
+import { unknownParams, type EmbedBridge, type QuestionsApi } from './embed-api.ts';
 import { mountById } from './mount.ts';
 
 const isSection = (s: string): s is SectionId => (SECTIONS as readonly string[]).includes(s);
@@ -39,11 +40,30 @@ function listQuestions(main: HTMLElement, message: string): void {
   document.title = 'Questions — Quaternions as rotations';
 }
 
-export async function embedQuestions(main: HTMLElement, search: URLSearchParams): Promise<void> {
+/** What the embed page gives: its API bridge (listening since the page started), its problems, its own parameters. */
+export interface EmbedPage {
+  readonly api: EmbedBridge;
+  /** Said at the top of the frame (parentOrigin's, the look's). */
+  readonly problems: readonly string[];
+  readonly pageParams: readonly string[];
+}
+
+/** The notices of the page at its top: the page's problems and the address's parameters it does not read. */
+function topNotices(main: HTMLElement, search: URLSearchParams, page: EmbedPage): string[] {
+  const notices = createNotices();
+  const known = ['question', 'questions', 'seed', ...page.pageParams];
+  for (const text of [...unknownParams(search, known, 'a page of questions'), ...page.problems]) notices.show(text, 'warn');
+  main.prepend(notices.element);
+  return noticeTexts(notices.element);
+}
+
+export async function embedQuestions(main: HTMLElement, search: URLSearchParams, page: EmbedPage): Promise<void> {
   const wanted = chosen(search);
-  if ('problem' in wanted) return listQuestions(main, wanted.problem);
+  if ('problem' in wanted) {
+    page.api.refuse(`This page shows no question, only the list of them: ${wanted.problem}`);
+    return listQuestions(main, wanted.problem);
+  }
   const seed = readerSeed(search);
-  const parent = readParentOrigin(search);
   const answers = new Set<(report: AnswerReport) => void>();
   const blocks: QuestionBlock[] = [];
   const demos: MountedDemo[] = [];
@@ -71,7 +91,7 @@ export async function embedQuestions(main: HTMLElement, search: URLSearchParams)
   document.title = `${wanted.title} — Quaternions as rotations`;
   // A course page with several frames has several of these pages' main landmarks: each is named by what it holds.
   main.setAttribute('aria-label', wanted.title);
-  if (parent.problem) main.prepend(h('p', { class: 'notice notice-warn' }, parent.problem));
+  const notices = topNotices(main, search, page);
   const cards = blocks.flatMap((b) => b.cards);
   const questions: QuestionsApi = {
     ids: cards.map((c) => c.id),
@@ -82,5 +102,5 @@ export async function embedQuestions(main: HTMLElement, search: URLSearchParams)
     },
   };
   // The host page drives the first demo (a part's set may have several: the others are the reader's).
-  if (demos[0]) attachEmbedApi(demos[0], parent.origin, window.parent, questions);
+  if (demos[0]) page.api.attach({ demo: demos[0], questions, notices });
 }

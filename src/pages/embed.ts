@@ -1,14 +1,26 @@
 // The embed page: one demo alone, filling its frame (embed.html?demo=<id>&<param>=<value>…), or questions under
 // their demos (embed.html?question=<id> or ?questions=<part>, src/pages/embed-questions.ts).
-// An unknown or missing id lists the demos there are, as links.
+// An unknown or missing id lists the demos there are, as links. The host-page API listens from the first moment
+// (src/pages/embed-api.ts): a request that comes before the demo has mounted waits for it.
 import { h } from '../dom/dom.ts';
 import { buildDisplayControls, startDisplay } from '../ui/display.ts';
-import { attachEmbedApi, readParentOrigin } from './embed-api.ts';
+import { noticesIn, noticeTexts } from '../ui/notices.ts';
+import { embedderOrigin, logParentOrigin, openEmbedApi, readParentOrigin, unknownParams } from './embed-api.ts';
 import { DEMO_IDS, isDemoId, loadAllDemos, mountById } from './mount.ts';
+
+/** What every embed page reads from its address, beside a demo's parameters or the questions'. */
+const PAGE_PARAMS = ['parentOrigin', 'theme', 'projector'] as const;
 
 const search = new URLSearchParams(location.search);
 const displayProblem = startDisplay(search);
 const id = search.get('demo') ?? '';
+const framed = window.parent !== window;
+const parent = readParentOrigin(search, framed ? embedderOrigin(location.ancestorOrigins ? [...location.ancestorOrigins] : undefined, document.referrer) : null);
+logParentOrigin(parent);
+const api = openEmbedApi(parent);
+/** Said at the top of the frame, whatever it shows: the address's look and parentOrigin, where an instructor looks. */
+const pageProblems = [...(displayProblem ? [displayProblem] : []), ...parent.problems];
+
 /** The page's root: embed.html has one; the single-file build turns its article page into one. */
 function embedRoot(): HTMLElement {
   const existing = document.getElementById('embed-root');
@@ -25,7 +37,8 @@ document.addEventListener('keydown', (e) => {
   if (e.key === '?') void import('../ui/keys-dialog.ts').then(({ keysHelp }) => keysHelp(e));
 });
 
-async function listDemos(message: string): Promise<void> {
+async function listDemos(message: string, why: string): Promise<void> {
+  api.refuse(`This page shows no demo, only the list of them: ${why}`);
   const demos = await loadAllDemos();
   const list = h('ul', { class: 'demo-list' });
   for (const d of demos) {
@@ -35,26 +48,47 @@ async function listDemos(message: string): Promise<void> {
   document.title = 'Demos — Quaternions as rotations';
 }
 
-/** The page's look, under what it shows. */
-const addDisplay = (): void => void main.append(buildDisplayControls(displayProblem));
+/** The page's look, under what it shows (a problem with it is said at the top). */
+const addDisplay = (): void => void main.append(buildDisplayControls());
+
+/**
+ * Moves the demo's notices (the address's ignored values among them) from under its readouts to the top of the
+ * frame, under the demo's title, adds the page's own, and gives them all.
+ */
+function noticesAtTop(figure: HTMLElement, own: readonly string[]): string[] {
+  const list = figure.querySelector<HTMLElement>('.demo-notices');
+  const body = figure.querySelector(':scope > .demo-body');
+  if (!list || !body) return [...own];
+  body.before(list);
+  const show = noticesIn(list);
+  for (const text of own) show(text, 'warn');
+  return noticeTexts(list);
+}
 
 if (search.has('question') || search.has('questions')) {
-  void import('./embed-questions.ts').then(({ embedQuestions }) => embedQuestions(main, search)).then(addDisplay);
+  void import('./embed-questions.ts').then(({ embedQuestions }) => embedQuestions(main, search, { api, problems: pageProblems, pageParams: PAGE_PARAMS })).then(addDisplay);
 } else if (isDemoId(id)) {
   const figure = h('figure', { class: 'demo', id: `demo-${id}`, 'data-demo': id });
   main.replaceChildren(figure);
-  const parent = readParentOrigin(search);
-  void mountById(figure, id, { mode: 'embed', search }).then((demo) => {
-    document.title = `${demo.title} — Quaternions as rotations`;
-    main.setAttribute('aria-label', demo.title);
-    if (parent.problem) figure.append(h('p', { class: 'notice notice-warn' }, parent.problem));
-    attachEmbedApi(demo, parent.origin);
-    addDisplay();
-  });
+  void mountById(figure, id, { mode: 'embed', search }).then(
+    (demo) => {
+      document.title = `${demo.title} — Quaternions as rotations`;
+      main.setAttribute('aria-label', demo.title);
+      const known = ['demo', ...PAGE_PARAMS, ...demo.schema.map((s) => s.name)];
+      const notices = noticesAtTop(figure, [...unknownParams(search, known, demo.id), ...pageProblems]);
+      api.attach({ demo, notices });
+      addDisplay();
+    },
+    (err: unknown) => {
+      api.refuse(`The demo could not be loaded (${err instanceof Error ? err.message : String(err)}).`);
+      throw err;
+    },
+  );
 } else {
   void listDemos(
     id === ''
       ? `Choose a demo: embed.html?demo=<id>. There are ${DEMO_IDS.length}.`
       : `There is no demo called “${id.slice(0, 40)}”. These are the demos there are:`,
+    id === '' ? 'its address names none (embed.html?demo=<id>).' : `there is no demo called “${id.slice(0, 40)}”.`,
   );
 }

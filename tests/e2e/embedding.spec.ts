@@ -97,7 +97,7 @@ test.describe('the host-page API', () => {
     expect((await reply(page, 4)).params).toMatchObject({ axis: [0, 0, 1], angle: 60, v: [1, 0, 0] });
   });
 
-  test('malformed messages are ignored without an error', async ({ page }) => {
+  test('malformed messages change nothing and run no markup: each is refused or ignored, and the demo still answers', async ({ page }) => {
     const frame = await openHost(page, 'embed.html?demo=rotate-vector');
     const junk = [
       'quaternion-explainer:get',
@@ -126,8 +126,8 @@ test.describe('the host-page API', () => {
   });
 
   test('with parentOrigin, messages from another origin are ignored', async ({ page, baseURL, consoleWatch }) => {
-    // The browser itself warns that the frame's messages to the other origin were not delivered.
-    consoleWatch.allow(/target origin provided \('http:\/\/localhost:\d+'\) does not match/);
+    // The frame says that parentOrigin does not name the page it is in (src/pages/embed-api.ts), and posts nothing to it.
+    consoleWatch.allow(/quaternion-explainer: This frame is in a page from http:\/\/127\.0\.0\.1:\d+, which parentOrigin/);
     const other = new URL(baseURL!);
     other.hostname = 'localhost'; // a different origin from 127.0.0.1
     const frame = await openHost(page, `embed.html?demo=rotate-vector&parentOrigin=${encodeURIComponent(other.origin)}`, false);
