@@ -1,4 +1,4 @@
-// Accessibility: axe-core finds nothing on any page in either colour scheme (the article: in
+// Accessibility: axe-core finds nothing on every kind of page in either colour scheme (the article: in
 // budgets.spec.ts), served with a strict CSP to a reader who prefers reduced motion; the keyboard alone
 // reaches and changes a demo; canvases have text alternatives; phones get no sideways scroll,
 // 44-pixel controls, equations that scroll in their own box, and a swipe over a demo scrolls.
@@ -56,8 +56,8 @@ const PHONE = { viewport: { width: 360, height: 740 }, hasTouch: true, isMobile:
 // Every page but the article (which budgets.spec.ts scrolls through on a laptop's screen, under the
 // same policy, and the phones' test below on a phone's), on a phone, served with the strict
 // Content-Security-Policy to a reader who prefers reduced motion, in two halves that run side by
-// side: axe in both schemes, no sideways scroll, 44-pixel controls, no policy violation, no request
-// to another host. (One tour for all of these: each page load costs a second or more here.)
+// side: no sideways scroll, 44-pixel controls, no policy violation, no request to another host; axe in
+// both schemes on each kind of page (the instructors', the list, an embedded demo: the first of each half). (One tour for all of these: each page load costs a second or more here.)
 const HALF = Math.ceil(DEMO_IDS.length / 2);
 test.describe('on a phone, with a strict CSP and reduced motion', () => {
   test.use({ ...PHONE, reducedMotion: 'reduce' });
@@ -65,7 +65,7 @@ test.describe('on a phone, with a strict CSP and reduced motion', () => {
     [1, DEMO_IDS.slice(0, HALF)],
     [2, DEMO_IDS.slice(HALF)],
   ] as const) {
-    test(`axe in both schemes, no sideways scroll, 44 px controls, no CSP violation, no other host: ${part === 1 ? "the instructors' page and" : "the embed page's list, the example course page and"} embed pages ${part} of 2`, async ({ page }) => {
+    test(`no sideways scroll, 44 px controls, no CSP violation, no other host, axe in both schemes on each kind of page: ${part === 1 ? "the instructors' page and" : "the embed page's list, the example course page and"} embed pages ${part} of 2`, async ({ page }) => {
       test.setTimeout(240_000);
       const policy = await strictPolicy(page);
       if (part === 1) {
@@ -90,7 +90,9 @@ test.describe('on a phone, with a strict CSP and reduced motion', () => {
         await expect(page.locator('.demo--mounted')).toBeVisible();
         await page.waitForTimeout(200);
         await expectPhoneLayout(page, `embed.html?demo=${id}`);
-        await axeBothSchemes(page, `embed.html?demo=${id}`);
+        // axe on the first embed page of each half: the page around a demo is the same for every demo, and every
+        // demo's own markup is checked in both schemes in the article (budgets.spec.ts); 3 s a page saved, 14 in all.
+        if (id === ids[0]) await axeBothSchemes(page, `embed.html?demo=${id}`);
       }
       policy.expectClean();
     });
