@@ -8,6 +8,7 @@ import { OrbitRig } from './orbit.ts';
 import { fitCamera, pictureBox, type PictureBox } from './pane-fit.ts';
 import { layoutLabels, type ScreenBox } from './primitives/label-placement.ts';
 import { printPictures, type PanePicture } from './print-pictures.ts';
+import { copyPicture, type PaneCopy } from './snapshot.ts';
 import type { Pane } from './view.ts';
 
 export interface PaneHandle {
@@ -53,6 +54,10 @@ export interface Stage {
   addPane(key: string, element: HTMLElement, pane: Pane): PaneHandle;
   /** Requests a frame for every visible pane. */
   requestAll(): void;
+  /** The panes of these elements as they are now (labels and all), drawn again at `scale` times their size in device
+   * pixels (less where the GPU allows less) and each copied at once: for a picture to keep (snapshot.ts). None while
+   * the context is lost; a pane with no size is left out. */
+  pictures(elements: readonly HTMLElement[], scale: number): PaneCopy[];
   subscribe(events: StageEvents): () => void;
   stats(): StageStats;
 }
@@ -172,6 +177,36 @@ function drawEachPane(renderer: WebGLRenderer, panes: Iterable<MountedPane>, tak
     if (width < 1 || height < 1 || width > canvas.width || height > canvas.height) continue;
     renderPane(renderer, p, 0, 0, picture);
     take({ element: p.element, source: canvas, sx: 0, sy: canvas.height - height, width, height, top: picture.top / rect.height, share: picture.height / rect.height });
+  }
+}
+
+/**
+ * Draws the panes again larger, as drawEachPane does (into the canvas's corner, handing each picture to `take`), with
+ * the renderer's pixel ratio `scale` times its own: the labels are laid out for that ratio, so the picture is the
+ * screen's, enlarged. The drawing buffer is made just large enough for the largest picture meanwhile (not the
+ * viewport's size times `scale`), then set back to the viewport: the caller draws the page's frame again before
+ * the browser shows the canvas. A buffer the GPU gives smaller than asked draws nothing.
+ */
+function drawEachLarger(renderer: WebGLRenderer, panes: readonly MountedPane[], scale: number, take: (picture: PanePicture) => void): void {
+  const size = renderer.getSize(new Vector2());
+  const ratio = renderer.getPixelRatio();
+  let width = 1;
+  let height = 1;
+  for (const p of panes) {
+    const picture = pictureOf(p.element, p.element.getBoundingClientRect());
+    width = Math.max(width, picture.width);
+    height = Math.max(height, picture.height);
+  }
+  const gl = renderer.getContext();
+  const most = Math.min(gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number, ...(gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array));
+  // A CSS pixel more each way: drawEachPane rounds a picture's size in device pixels, the buffer's size is floored.
+  const larger = Math.max(ratio, Math.min(ratio * scale, most / (width + 1), most / (height + 1)));
+  renderer.setDrawingBufferSize(width + 1, height + 1, larger);
+  try {
+    const canvas = renderer.domElement;
+    if (gl.drawingBufferWidth === canvas.width && gl.drawingBufferHeight === canvas.height) drawEachPane(renderer, panes, take);
+  } finally {
+    renderer.setDrawingBufferSize(size.x, size.y, ratio);
   }
 }
 
@@ -304,6 +339,14 @@ function createStage(): Stage | null {
   const api: Stage = {
     addPane: (key, element, pane) => panes.add(key, element, pane),
     requestAll: requestFrame,
+    pictures(elements, scale) {
+      if (contextLost) return [];
+      const chosen = elements.flatMap((element) => [...panes.byKey.values()].filter((p) => p.element === element));
+      const copies: PaneCopy[] = [];
+      drawEachLarger(renderer, chosen, scale, (picture) => copies.push(copyPicture(picture, renderer.getPixelRatio())));
+      drawFrame();
+      return copies;
+    },
     subscribe(events) {
       listeners.add(events);
       return () => listeners.delete(events);

@@ -1,11 +1,14 @@
 // Puts a demo's 3D view on the page's stage: one element per pane, a reset-view button, the
-// "turn with touch" switch, the full-screen button, the notices for no WebGL and for a lost context,
-// and a rebuild when the colour scheme changes. Loads three.js (with the stage) only when a demo needs it.
+// "turn with touch" switch, the full-screen button, "Save image" and "Copy image" (under "Image"),
+// the notices for no WebGL and for a lost context, and a rebuild when the colour scheme changes.
+// Loads three.js (with the stage) only when a demo needs it.
 import type { AnyDemo, AnyParams, LocalState, Outputs, ViewTools } from '../demos/contract.ts';
 import type { DemoView, Pane } from '../stage/view.ts';
-import { h, prefersReducedMotion } from '../dom/dom.ts';
+import type { Stage } from '../stage/stage.ts';
+import { h, prefersReducedMotion, uid } from '../dom/dom.ts';
 import type { Notify } from './notices.ts';
 import './fullscreen.css';
+import './picture-tools.css';
 
 export interface MountedView {
   update(params: Readonly<AnyParams>, outputs: Readonly<Outputs>, words: string): void;
@@ -19,18 +22,25 @@ export const VIEW_CONCEALED_TEXT = 'The picture is hidden until you answer the q
 export const NO_WEBGL_TEXT =
   'The 3D view needs WebGL, which this browser did not provide. Everything else in this demo works: the controls, the numbers and the sentence below follow each other as usual.';
 
-/** The code a view needs: the stage (with three.js), its tracker and palette, and the demo's scene. */
+/** The code a view needs: the stage (with three.js), its tracker, palette and pictures to keep, and the demo's scene. */
 export type ViewCode = [
   typeof import('../stage/stage.ts'),
   typeof import('../stage/tracker.ts'),
   typeof import('../stage/palette.ts'),
+  typeof import('../stage/snapshot.ts'),
   (tools: ViewTools) => DemoView<AnyParams, Outputs>,
 ];
 
 /** Starts loading a demo's view code, or gives null for a demo without a view. */
 export function loadViewCode(demo: AnyDemo): Promise<ViewCode> | null {
   if (!demo.loadView) return null;
-  return Promise.all([import('../stage/stage.ts'), import('../stage/tracker.ts'), import('../stage/palette.ts'), demo.loadView()]);
+  return Promise.all([
+    import('../stage/stage.ts'),
+    import('../stage/tracker.ts'),
+    import('../stage/palette.ts'),
+    import('../stage/snapshot.ts'),
+    demo.loadView(),
+  ]);
 }
 
 /**
@@ -75,7 +85,7 @@ export function startView(box: HTMLElement, demo: AnyDemo, local: LocalState, no
 }
 
 function mountView(box: HTMLElement, demo: AnyDemo, local: LocalState, notify: Notify, code: ViewCode): MountedView | null {
-  const [{ getStage }, { ResourceTracker }, { currentScheme }, factory] = code;
+  const [{ getStage }, { ResourceTracker }, { currentScheme }, snapshot, factory] = code;
   const stage = getStage();
   if (!stage) {
     box.classList.add('demo-view--fallback');
@@ -87,7 +97,8 @@ function mountView(box: HTMLElement, demo: AnyDemo, local: LocalState, notify: N
   const resetButton = h('button', { type: 'button', class: 'action' }, 'Reset view');
   const touchButton = h('button', { type: 'button', class: 'action touch-toggle', 'aria-pressed': 'false' }, 'Turn with touch');
   const full = fullScreenButton(box.closest('figure'), notify);
-  const tools = h('div', { class: 'view-tools' }, resetButton, touchButton, full?.button);
+  const shown = (): Shown | null => last && { panes: handles.map((p) => p.element), params: last.params };
+  const tools = h('div', { class: 'view-tools' }, resetButton, touchButton, full?.button, pictureButtons(stage, snapshot, demo, notify, shown));
   const lostNotice = h('p', { class: 'view-lost', hidden: true }, 'The graphics context was lost. Restoring the 3D view…');
   const concealNote = h('p', { class: 'view-concealed', hidden: true }, VIEW_CONCEALED_TEXT);
   box.append(panesBox, concealNote, lostNotice, tools);
@@ -141,12 +152,13 @@ function mountView(box: HTMLElement, demo: AnyDemo, local: LocalState, notify: N
     showTools();
   }
 
-  /** Reset view and the touch switch only where a view can be turned and is shown; full screen wherever allowed. */
+  /** Reset view and the touch switch only where a view can be turned and is shown; the picture's buttons where it is
+   * shown (picture-tools.css: a hidden one is the answer to a question); full screen wherever allowed. */
   function showTools(): void {
     const turnable = !panesBox.hidden && handles.some((p) => p.handle.canOrbit());
     resetButton.hidden = !turnable;
     touchButton.hidden = !turnable;
-    tools.hidden = !turnable && !full;
+    tools.hidden = !turnable && !full && panesBox.hidden;
   }
 
   resetButton.addEventListener('click', () => {
@@ -170,23 +182,13 @@ function mountView(box: HTMLElement, demo: AnyDemo, local: LocalState, notify: N
     tracker.disposeAll();
   }
 
-  const scheme = matchMedia('(prefers-color-scheme: dark)');
-  // The views are built for a look: the colour scheme, and projector mode (thicker arrows, larger labels).
-  const look = (): string => `${currentScheme()} ${document.documentElement.dataset.projector ?? ''}`;
-  let schemeNow = look();
-  const onScheme = (): void => {
-    if (look() === schemeNow) return;
-    schemeNow = look();
+  const stopWatchingLook = watchLook(currentScheme, () => {
     teardown();
     tracker = new ResourceTracker();
     view = build();
     handles = attach(view);
     if (last) apply(last.params, last.outputs, last.words);
-  };
-  scheme.addEventListener('change', onScheme);
-  // The theme the page fixes (theme=, or the reader's choice) changes the scheme too, and projector mode the look.
-  const themeWatch = new MutationObserver(onScheme);
-  themeWatch.observe(document.documentElement, { attributes: true, attributeFilter: ['data-theme', 'data-projector'] });
+  });
   const unsubscribeLocal = local.subscribe(() => {
     if (last) apply(last.params, last.outputs, last.words);
   });
@@ -204,14 +206,139 @@ function mountView(box: HTMLElement, demo: AnyDemo, local: LocalState, notify: N
     },
     unmount() {
       full?.dispose();
-      scheme.removeEventListener('change', onScheme);
-      themeWatch.disconnect();
+      stopWatchingLook();
       unsubscribeLocal();
       unsubscribe();
       teardown();
       box.replaceChildren();
     },
   };
+}
+
+/** Calls `changed` when the look the views are built for changes: the colour scheme, and projector mode (thicker
+ * arrows, larger labels). Gives the function that stops watching. */
+function watchLook(currentScheme: () => string, changed: () => void): () => void {
+  const scheme = matchMedia('(prefers-color-scheme: dark)');
+  const look = (): string => `${currentScheme()} ${document.documentElement.dataset.projector ?? ''}`;
+  let lookNow = look();
+  const onChange = (): void => {
+    if (look() === lookNow) return;
+    lookNow = look();
+    changed();
+  };
+  scheme.addEventListener('change', onChange);
+  // The theme the page fixes (theme=, or the reader's choice) changes the scheme too, and projector mode the look.
+  const themeWatch = new MutationObserver(onChange);
+  themeWatch.observe(document.documentElement, { attributes: true, attributeFilter: ['data-theme', 'data-projector'] });
+  return () => {
+    scheme.removeEventListener('change', onChange);
+    themeWatch.disconnect();
+  };
+}
+
+/** "Save image" draws the view at twice its size in device pixels. */
+const PICTURE_SCALE = 2;
+
+/** The view's pane elements in the stage's drawing order, and the parameters shown; null before the first update. */
+interface Shown {
+  readonly panes: readonly HTMLElement[];
+  readonly params: Readonly<AnyParams>;
+}
+
+/** Whether this browser lets a page write a PNG to the clipboard (a page served over plain http does not). */
+function canCopyImages(): boolean {
+  if (typeof ClipboardItem !== 'function' || typeof navigator.clipboard?.write !== 'function') return false;
+  return typeof ClipboardItem.supports !== 'function' || ClipboardItem.supports('image/png');
+}
+
+/** Why a picture could not be made or copied, in words. */
+function reasonOf(err: unknown): string {
+  if (err instanceof DOMException && err.name === 'NotAllowedError')
+    return 'the browser does not let this page write to the clipboard here; in a frame, the host page must allow it';
+  return err instanceof Error ? err.message : String(err);
+}
+
+/**
+ * "Image": a button that opens the view's picture tools below it, so that the row of tools keeps to one line on a
+ * phone and beside the controls. It is a disclosure (a button and the group it shows, in the order Tab takes), not
+ * a menu: Escape closes it and goes back to the button, and so does leaving it (a click or Tab elsewhere) or using
+ * one of its buttons.
+ */
+function pictureTools(items: readonly HTMLButtonElement[]): HTMLElement {
+  const group = h('div', { class: 'picture-menu', id: uid('picture-tools'), role: 'group', 'aria-label': 'Picture of the view', hidden: true }, ...items);
+  const name = 'Image: save or copy a picture of the view';
+  const toggle = h('button', { type: 'button', class: 'action picture-toggle', 'aria-expanded': 'false', 'aria-controls': group.id, 'aria-label': name }, 'Image');
+  const tools = h('div', { class: 'picture-tools' }, toggle, group);
+  // A press anywhere else closes it: listened to only while it is open.
+  function outside(event: PointerEvent): void {
+    if (!(event.target instanceof Node && tools.contains(event.target))) show(false);
+  }
+  function show(open: boolean, focusToggle = false): void {
+    group.hidden = !open;
+    toggle.setAttribute('aria-expanded', String(open));
+    if (open) document.addEventListener('pointerdown', outside);
+    else document.removeEventListener('pointerdown', outside);
+    if (focusToggle) toggle.focus();
+  }
+  toggle.addEventListener('click', () => {
+    show(toggle.getAttribute('aria-expanded') !== 'true');
+    if (group.hidden) return;
+    // Opened at the foot of the screen (or of a full-screen figure), it is scrolled up into sight whole.
+    items[0]?.focus({ preventScroll: true });
+    group.scrollIntoView({ block: 'nearest' });
+  });
+  for (const item of items) item.addEventListener('click', () => show(false, true));
+  tools.addEventListener('keydown', (event) => {
+    if (event.key !== 'Escape' || group.hidden) return;
+    event.preventDefault();
+    show(false, true);
+  });
+  tools.addEventListener('focusout', (event) => {
+    if (!(event.relatedTarget instanceof Node && tools.contains(event.relatedTarget))) show(false);
+  });
+  return tools;
+}
+
+/**
+ * "Save image" (a PNG of the view as it is now, downloaded under a name from the demo and its state) and, where the
+ * browser may write images to the clipboard, "Copy image", under the "Image" button. The picture is taken at the
+ * click, then encoded; what fails is said in the view's notices, and the page goes on.
+ */
+function pictureButtons(stage: Stage, snapshot: ViewCode[3], demo: AnyDemo, notify: Notify, shown: () => Shown | null): HTMLElement {
+  const say = (text: string, kind: 'info' | 'warn' = 'info'): void => {
+    notify(text, kind, 'picture');
+  };
+  /** The view's PNG now, with its name; throws where there is no picture (the context lost, the view not shown). */
+  const png = (): { blob: Promise<Blob>; name: string } => {
+    const now = shown();
+    const view = now && snapshot.composeView(stage.pictures(now.panes, PICTURE_SCALE));
+    if (!now || !view) throw new Error('the view has no picture now');
+    return { blob: snapshot.pngOf(view), name: snapshot.pictureName(demo.id, demo.params, now.params) };
+  };
+  const save = h('button', { type: 'button', class: 'action', 'aria-label': 'Save image: download a PNG picture of the view as it is now' }, 'Save image');
+  save.addEventListener('click', () => {
+    void (async () => {
+      const { blob, name } = png();
+      const url = URL.createObjectURL(await blob);
+      const link = h('a', { href: url, download: name, hidden: true });
+      save.after(link);
+      link.click();
+      link.remove();
+      // Revoked once the browser has surely begun the download (some read the address only after the click).
+      setTimeout(() => URL.revokeObjectURL(url), 10_000);
+      say(`The picture is downloading as ${name}.`);
+    })().catch((err: unknown) => say(`The picture could not be saved (${reasonOf(err)}).`, 'warn'));
+  });
+  if (!canCopyImages()) return pictureTools([save]);
+  const copy = h('button', { type: 'button', class: 'action', 'aria-label': 'Copy image: put a picture of the view as it is now on the clipboard' }, 'Copy image');
+  copy.addEventListener('click', () => {
+    void (async () => {
+      // The item is made at the click, its picture to follow: Safari writes only within the click itself.
+      await navigator.clipboard.write([new ClipboardItem({ 'image/png': png().blob })]);
+      say('Image copied.');
+    })().catch((err: unknown) => say(`The picture could not be copied (${reasonOf(err)}). Save image downloads it instead.`, 'warn'));
+  });
+  return pictureTools([save, copy]);
 }
 
 /**
