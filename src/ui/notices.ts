@@ -17,7 +17,9 @@ export interface Notices {
 export function noticesIn(element: HTMLElement): Notify {
   return (text, kind = 'info', key) => {
     const existing = key ? element.querySelector<HTMLElement>(`[data-key="${key}"]`) : null;
-    const p = existing ?? h('p', { class: `notice notice-${kind}`, 'data-key': key });
+    const p = existing ?? h('p', { 'data-key': key });
+    // A notice said again under its key takes the new kind too (a warning after a note).
+    p.className = `notice notice-${kind}`;
     p.textContent = text;
     if (!existing) element.append(p);
     return p;
