@@ -11,7 +11,10 @@ import type { Track } from './track.ts';
  * screen). */
 export function textLabel(track: Track, text: string, color: string, height = 0.18, halo = 'rgba(255,255,255,0.85)'): Sprite {
   const canvas = document.createElement('canvas');
-  const ctx = canvas.getContext('2d');
+  // A canvas kept in the CPU's memory (willReadFrequently): the texture is uploaded from there. A canvas the
+  // browser draws on the GPU must be read back for an upload it cannot do on the GPU (into an sRGB texture, with
+  // three.js's flip), which Chrome logs as "GPU stall due to ReadPixels", once a label, as demos mount.
+  const ctx = canvas.getContext('2d', { willReadFrequently: true });
   const fontPx = LABEL_FONT_PX;
   const font = `italic 600 ${fontPx}px "Times New Roman", "STIX Two Text", Georgia, serif`;
   let width = fontPx;
