@@ -67,7 +67,7 @@ function story(first: { name: 'P' | 'Q'; u: Vec3; angle: number }, second: { nam
   const firstNow = F(s1);
   // About the world's axes the second turn multiplies from the left; about the aircraft's own axes
   // it multiplies from the right (the same as a left factor about the turned axis F u F*).
-  const q = frame === 'world' ? multiply(S(s2), F(1)) : multiply(firstNow, S(s2));
+  const q = frame === 'world' ? multiply(S(s2), firstNow) : multiply(firstNow, S(s2));
   const secondAxis = frame === 'world' ? second.u : rotateVector(firstNow, second.u);
   return {
     q,

@@ -59,6 +59,14 @@ describe('composition compute', () => {
       expect(off(toThree(done.qLeft), P.clone().multiply(Q))).toBeLessThan(1e-12);
       expect(off(toThree(done.qRight), Q.clone().multiply(P))).toBeLessThan(1e-12);
     }
+    // Halfway through the first turn, in either reading, the aircraft has turned by half of it, and no more.
+    for (const frame of ['world', 'object'] as const) {
+      const first = compute({ ...base, frame, progress: 0.5 });
+      const [leftFirst, rightFirst] = frame === 'world' ? [base.angleQ, base.angleP] : [base.angleP, base.angleQ];
+      const [leftAxis, rightAxis] = frame === 'world' ? [base.axisQ, base.axisP] : [base.axisP, base.axisQ];
+      expect(off(toThree(first.qLeft), threeQ(leftAxis, leftFirst / 2)), `${frame}: the left story at 0.5`).toBeLessThan(1e-12);
+      expect(off(toThree(first.qRight), threeQ(rightAxis, rightFirst / 2)), `${frame}: the right story at 0.5`).toBeLessThan(1e-12);
+    }
     const worldHalf = compute({ ...base, frame: 'world', progress: 1 });
     expect(off(toThree(worldHalf.qLeft), Q)).toBeLessThan(1e-12);
     expect(off(toThree(worldHalf.qRight), P)).toBeLessThan(1e-12);
