@@ -5,8 +5,8 @@
 //   <ol class="errata-list"></ol>                         the list of them all, each linking to its note
 // puts a block for its questions (src/questions) after each demo that has some, for the article's script to fill:
 //   <section class="questions" data-questions-for="<demo>" data-section="s4" data-questions="<id> <id>">
-// writes every demo's outputs (the fields the host-page API posts), from the demos' own compute(), where the
-// instructors' page asks for them:
+// writes every demo's outputs (the fields the host-page API posts), from the demos' own compute(), each field with
+// its meaning (src/demos/<id>/outputs-doc.ts), where the instructors' page asks for them:
 //   <div class="outputs-catalogue"></div>
 // writes the table of contents from the article's own headings where the page asks for it:
 //   <!-- contents -->   (each h3 without an id gets one, for the contents to link to)
@@ -104,60 +104,39 @@ export function addQuestionBlocks(html: string, questions: readonly QuestionDef[
 
 const ALL_DEMOS = 'virtual:quaternion-explainer-all-demos';
 
+/** What each field of a demo's outputs means, in one sentence: src/demos/<id>/outputs-doc.ts. */
+export type OutputsDoc = Readonly<Record<string, string>>;
+
+/** The demos' models, and each one's outputs-doc by its id. */
+export interface DemoModels {
+  readonly demos: readonly AnyDemo[];
+  readonly docs: Readonly<Record<string, OutputsDoc>>;
+}
+
 /**
  * The demos' models, read through Vite's module runner for the same reason as the questions. The registry loads
  * them by import(), which the runner can follow only while it is open: a module of the plugin's own awaits them all.
+ * It loads each demo's outputs-doc.ts beside it, by the registry's ids: no page imports those (they would weigh in
+ * the demos' chunks), so only the build reads the meanings.
  */
-export async function loadDemos(srcRoot: string): Promise<readonly AnyDemo[]> {
+export async function loadDemos(srcRoot: string): Promise<DemoModels> {
   const registry = JSON.stringify(resolve(srcRoot, 'demos/registry.ts'));
+  const folder = JSON.stringify(resolve(srcRoot, 'demos'));
+  const source = `import { DEMO_IDS, loadAllDemos } from ${registry};
+const folder = ${folder};
+const docOf = async (id) => [id, (await import(/* @vite-ignore */ \`\${folder}/\${id}/outputs-doc.ts\`)).OUTPUTS_DOC];
+export const demos = await loadAllDemos();
+export const docs = Object.fromEntries(await Promise.all(DEMO_IDS.map(docOf)));`;
   const allDemos: Plugin = {
     name: 'quaternion-explainer:all-demos',
     resolveId: (id) => (id === ALL_DEMOS ? `\0${ALL_DEMOS}` : null),
-    load: (id) => (id === `\0${ALL_DEMOS}` ? `import { loadAllDemos } from ${registry};\nexport const demos = await loadAllDemos();` : null),
+    load: (id) => (id === `\0${ALL_DEMOS}` ? source : null),
   };
-  const { module } = await runnerImport<{ demos: AnyDemo[] }>(ALL_DEMOS, { configFile: false, logLevel: 'warn', plugins: [allDemos] });
-  return module.demos;
+  const { module } = await runnerImport<DemoModels>(ALL_DEMOS, { configFile: false, logLevel: 'warn', plugins: [allDemos] });
+  return { demos: module.demos, docs: module.docs };
 }
 
 const OUTPUTS_MARK = '<div class="outputs-catalogue"></div>';
-
-/**
- * What the fields of the two demos the example course page drives mean. The other demos' fields are listed with
- * their kind and value only: they are the values each demo's readouts and view are drawn from.
- */
-export const OUTPUT_MEANINGS: Readonly<Record<string, Readonly<Record<string, string>>>> = {
-  'rotate-vector': {
-    q: 'The quaternion Q = cos(θ/2) + u sin(θ/2) of the turn θ about the unit axis u, scalar first.',
-    w: 'The rotated vector: Q v Q*, or Q* v Q with operator=q*vq.',
-    unitAxis: 'The axis u, normalised.',
-    halfAngle: 'Half the turn, θ/2, in degrees: the angle in Q (the paper’s α).',
-    turn: 'The turn θ in degrees: the angle parameter, or twice it in the paper’s encoding.',
-    axisImage: 'The unit axis put through the same operator: it comes back unchanged.',
-    vAcross: 'The part of v across the axis, v − (u·v)u.',
-    leftSquared: 'The square of the left factor (Q, or Q* for Q* v Q), scalar first.',
-    wAcross: 'The part of v across the axis multiplied by that square (§4’s proof): the part of w across the axis.',
-  },
-  'matrix-form': {
-    q: 'The quaternion Q = cos(θ/2) + u sin(θ/2), scalar first.',
-    matrix: 'The 3×3 matrix M(Q) of v ↦ Q v Q* (eq. 11, corrected), row by row.',
-    w: 'The turned vector: matrix times v, or transposed times v when transpose is on.',
-    unitAxis: 'The axis u, normalised.',
-    glMatrix: 'Eq. 1’s (glRotated’s) matrix R_u(θ) for the same axis and angle, row by row: equal to matrix up to rounding.',
-    maxDiff: 'The largest entry of |M(Q) − R_u(θ)|: 0 up to rounding.',
-    paperMatrix: 'The final matrix of §5 written the paper’s way (2q0² − 1 + 2q1², …, its row 1, column 3 corrected), row by row.',
-    transposed: 'The transpose of matrix, row by row: the matrix of Q* v Q, the turn by −θ.',
-    applied: 'The matrix applied to v: matrix, or transposed when transpose is on.',
-    t1: 'Eq. 10’s first term, v(2q0² − 1), with Q (Q* when transpose is on).',
-    t2: 'Eq. 10’s second term, 2(q⃗·v)q⃗.',
-    t3: 'Eq. 10’s third term, 2q0(q⃗×v).',
-    afterT1: 'Where the second term’s arrow starts: t1.',
-    afterT2: 'Where the third term’s arrow starts: t1 + t2.',
-    sumError: 'The largest entry of |t1 + t2 + t3 − w|: 0 up to rounding.',
-    sandwichError: 'The largest entry of |Q v Q* − w| (Q* v Q for the transpose), with quaternion products: 0 up to rounding.',
-    inverseError: 'The largest entry of |M Mᵀ − I|: the transpose is the inverse, 0 up to rounding.',
-    transposeVsOpposite: 'The largest entry of |Mᵀ − R_u(−θ)|: the transpose is eq. 1’s matrix for the opposite angle, 0 up to rounding.',
-  },
-};
 
 function escapeHtml(s: string): string {
   return s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
@@ -194,13 +173,25 @@ export function outputFields(demo: AnyDemo): { name: string; kinds: string[]; ex
   }));
 }
 
+/** The meaning of each of a demo's fields, from its outputs-doc; throws on a field left out, or one it does not give. */
+function meaningsOf(demo: AnyDemo, names: readonly string[], docs: DemoModels['docs']): OutputsDoc {
+  const doc = docs[demo.id];
+  const where = `src/demos/${demo.id}/outputs-doc.ts`;
+  if (!doc) throw new Error(`prerender: no ${where}`);
+  const missing = names.filter((n) => !doc[n]?.trim());
+  if (missing.length) throw new Error(`prerender: ${where} says nothing of ${missing.join(', ')}`);
+  const stale = Object.keys(doc).filter((n) => !names.includes(n));
+  if (stale.length) throw new Error(`prerender: ${where} describes ${stale.join(', ')}, which ${demo.id}'s outputs do not have`);
+  return doc;
+}
+
 /** The table of one demo's outputs, folded under its id. */
-function outputsTable(demo: AnyDemo): string {
-  const meanings = OUTPUT_MEANINGS[demo.id] ?? {};
+function outputsTable(demo: AnyDemo, docs: DemoModels['docs']): string {
   const fields = outputFields(demo);
+  const meanings = meaningsOf(demo, fields.map((f) => f.name), docs);
   const rows = fields.map(
     (f) =>
-      `<tr><th scope="row"><code>${escapeHtml(f.name)}</code></th><td>${f.kinds.join(', or ')}</td><td>${escapeHtml(meanings[f.name] ?? '')}</td><td><code>${escapeHtml(valueText(f.example))}</code></td></tr>`,
+      `<tr><th scope="row"><code>${escapeHtml(f.name)}</code></th><td>${f.kinds.join(', or ')}</td><td>${escapeHtml(meanings[f.name]!)}</td><td><code>${escapeHtml(valueText(f.example))}</code></td></tr>`,
   );
   return `<details class="outputs-demo" id="outputs-${demo.id}">
           <summary><code>${demo.id}</code>: ${fields.length} fields</summary>
@@ -215,10 +206,10 @@ function outputsTable(demo: AnyDemo): string {
         </details>`;
 }
 
-/** Every demo's outputs, in place of the page's marker. */
-export function addOutputsCatalogue(html: string, demos: readonly AnyDemo[]): string {
+/** Every demo's outputs, what each field means and its value, in place of the page's marker. */
+export function addOutputsCatalogue(html: string, { demos, docs }: DemoModels): string {
   if (!html.includes(OUTPUTS_MARK)) return html;
-  return html.replace(OUTPUTS_MARK, `<div class="outputs-catalogue">\n        ${demos.map(outputsTable).join('\n        ')}\n      </div>`);
+  return html.replace(OUTPUTS_MARK, `<div class="outputs-catalogue">\n        ${demos.map((d) => outputsTable(d, docs)).join('\n        ')}\n      </div>`);
 }
 
 const CONTENTS_MARK = '<!-- contents -->';
@@ -326,7 +317,7 @@ export function typesetTex(html: string): string {
 export function prerender(srcRoot: string): Plugin {
   let watched: string[] = [];
   let questions: Promise<readonly QuestionDef[]> | null = null;
-  let demos: Promise<readonly AnyDemo[]> | null = null;
+  let demos: Promise<DemoModels> | null = null;
   return {
     name: 'quaternion-explainer:prerender',
     transformIndexHtml: {

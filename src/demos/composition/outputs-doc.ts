@@ -1,0 +1,45 @@
+// What each field of composition's outputs means (the values the host-page API posts in ready and state), for the
+// table on the instructors' page. Only the build (scripts/prerender.ts) and the tests read this file: no page loads
+// it, so the words weigh nothing in the demos' chunks. The left pane ends at PQ, the right one at QP; the nose is
+// the point (1, 0, 0) of the aircraft's body.
+import type { CompositionOutputs } from './index.ts';
+
+export const OUTPUTS_DOC: Readonly<Record<keyof CompositionOutputs, string>> = {
+  P: 'P = cos(angleP/2) + û sin(angleP/2), û the axis of P normalised, scalar first.',
+  Q: 'Q likewise, from the axis and angle of Q, scalar first.',
+  PQ: 'The product PQ by the Hamilton product, scalar first.',
+  QP: 'The product QP, scalar first.',
+  order: '"equal" (PQ = QP: a turn is a whole number of turns, or the axes lie along one line), "opposite" (PQ = −QP, the same rotation: two half-turns about perpendicular axes) or "different", decided exactly from the parameters.',
+  wholeP: 'true when angleP is a whole number of turns (0° or ±360°): P = ±1.',
+  wholeQ: 'true when angleQ is a whole number of turns: Q = ±1.',
+  alongOneLine: 'true when the two axes lie along one line (axisP × axisQ = 0), decided exactly on the parameters read as decimals.',
+  dotSign: 'The sign of axisP · axisQ, decided exactly: 1, −1, or 0 when the axes are perpendicular.',
+  commute: 'true when PQ and QP are the same rotation: order is "equal" or "opposite".',
+  difference: 'PQ − QP, scalar first: 0 + 2 p⃗ × q⃗ up to rounding.',
+  crossTwice: '2 p⃗ × q⃗, from the vector parts of P and Q.',
+  apartAngle: 'When order is "different", how far apart PQ and QP are as rotations: the angle of the turn PQ(QP)* that takes QP to PQ, in degrees (0 to 180); 0 otherwise.',
+  apartWords: 'apartAngle in words ("120°", "5.7 × 10⁻⁶°"); "0°" when order is not "different", and "" when the angle is too small to compute.',
+  qLeft: 'The left pane’s orientation at this progress, scalar first: PQ, up to rounding, once progress is 2.',
+  qRight: 'The right pane’s orientation at this progress, scalar first: QP, up to rounding, once progress is 2.',
+  leftFirst: 'The factor the left pane turns by first: "Q" about the world’s axes (PQ is Q first, then P), "P" about the aircraft’s own.',
+  leftSecond: 'The factor the left pane turns by second.',
+  rightFirst: 'The factor the right pane turns by first: "P" about the world’s axes, "Q" about the aircraft’s own.',
+  rightSecond: 'The factor the right pane turns by second.',
+  leftFirstAxis: 'The unit axis of the left pane’s first turn.',
+  leftSecondAxis: 'The unit axis of the left pane’s second turn: its factor’s axis about the world’s axes; about the aircraft’s own, that axis turned by as much of the first turn as is done.',
+  rightFirstAxis: 'The unit axis of the right pane’s first turn.',
+  rightSecondAxis: 'The unit axis of the right pane’s second turn, as for leftSecondAxis.',
+  leftFirstAngle: 'The angle of the left pane’s first turn, whole, in degrees.',
+  leftSecondAngle: 'The angle of the left pane’s second turn, in degrees.',
+  rightFirstAngle: 'The angle of the right pane’s first turn, in degrees.',
+  rightSecondAngle: 'The angle of the right pane’s second turn, in degrees.',
+  step: 'Which turn is being acted out: 1 while progress is below 1, else 2.',
+  firstDone: 'How much of the first turn is done, 0 to 1: progress, kept between 0 and 1.',
+  secondDone: 'How much of the second turn is done, 0 to 1: progress − 1, kept between 0 and 1.',
+  leftNoseAfterFirst: 'Where the left pane’s first turn, whole, leaves the nose: where the arc of its second turn starts.',
+  rightNoseAfterFirst: 'Where the right pane’s first turn, whole, leaves the nose.',
+  noseLeft: 'Where the nose points in the left pane now: turned by qLeft.',
+  noseRight: 'Where the nose points in the right pane now: turned by qRight.',
+  nosePQ: 'Where PQ sends the nose.',
+  noseQP: 'Where QP sends the nose.',
+};
