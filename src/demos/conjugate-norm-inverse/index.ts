@@ -68,7 +68,8 @@ export function unitVerdict(q: Quat): {
 export function compute(p: ConjugateNormInverseParams) {
   const q = p.q;
   const zero = q.every((x) => x === 0);
-  // A q this close to 0 (N(q) below about 1e-154) has an inverse too large for double precision.
+  // A q this close to 0 (|q| below about 5.6e-309: inverse() scales q first, so only 1/|q| itself can pass the
+  // largest double) has an inverse too large for double precision.
   let inv: Quat | null = null;
   let overflow = false;
   if (!zero) {
