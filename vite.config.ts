@@ -1,10 +1,11 @@
 // Vite: the site (index.html, embed.html, instructors.html from src/) built to dist/ with relative
 // addresses (base './'), so it works from any sub-folder. `--mode single` builds the one-file
 // version instead (dist-single/quaternions.html). `vite preview` serves a build; `--mode csp` adds
-// the Content-Security-Policy header.
+// the Content-Security-Policy header. `--mode sandboxed` is the embed page as one classic script, which the folder
+// build makes on the way (sandboxedEmbed below) for frames sandboxed without allow-same-origin.
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { defineConfig, type Plugin, type PluginOption, type Rolldown } from 'vite';
+import { build, defineConfig, type Plugin, type PluginOption, type Rolldown, type UserConfig } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
 import { prerender } from './scripts/prerender.ts';
 
@@ -23,6 +24,8 @@ function singleEntry(): Plugin {
         html
           .replace('./pages/article.ts', './pages/single.ts')
           .replace(/\s*<link rel="preload"[^>]*as="font"[^>]*>/, '')
+          // The list of demos is this same file with ?demo= (there is no embed.html beside it).
+          .replace('<a href="./embed.html">', '<a href="?demo=">')
           // The single file carries its notices in a comment at its end, not in a file beside it.
           .replace(/<a href="\.\/licenses\.txt" data-licences>licenses\.txt<\/a>/, 'a comment at the end of this file (view its source)'),
     },
@@ -109,6 +112,89 @@ function singleFile(): PluginOption[] {
   ];
 }
 
+/** What the folder build adds for sandboxed frames: the embed bootstrap, and the sandboxed bundle's script and stylesheet. */
+interface SandboxedFiles {
+  boot: string;
+  script: string;
+  style: string;
+}
+
+const EMBED_PAGE = 'embed.html';
+const EMBED_BOOT = resolve(src, 'pages/embed-boot.ts');
+const EMBED_SANDBOXED = resolve(src, 'pages/embed-sandboxed.ts');
+const MODULE_ENTRY = /\s*<script type="module" crossorigin src="([^"]+)"><\/script>/g;
+const MODULE_PRELOAD = /\s*<link rel="modulepreload" crossorigin href="([^"]+)">/g;
+
+/**
+ * Builds `entry` in memory as one classic script (classicConfig below) and gives its code and stylesheet (none for
+ * the bootstrap); stops if it made any other file (a file beside them would be fetched from the opaque origin) or
+ * if its script still imports (import() is fetched in CORS mode too).
+ */
+async function buildClassic(entry: string): Promise<{ script: string; style: string }> {
+  const result = await build({ ...classicConfig(entry, false), configFile: false, mode: 'sandboxed', logLevel: 'warn' });
+  const files = (Array.isArray(result) ? result : [result as Rolldown.RolldownOutput]).flatMap((r) => r.output);
+  const script = files.find((f) => f.type === 'chunk');
+  const style = files.find((f) => f.type === 'asset' && f.fileName.endsWith('.css'));
+  const others = files.filter((f) => f !== script && f !== style).map((f) => f.fileName);
+  if (script?.type !== 'chunk' || others.length) throw new Error(`${entry} did not build to one classic script: ${files.map((f) => f.fileName).join(', ')}`);
+  if (/\bimport\s*\(|\bimport\.meta\b|^\s*(import|export)\b/m.test(script.code)) throw new Error(`${entry}'s classic script still imports or exports`);
+  return { script: script.code, style: style?.type === 'asset' ? String(style.source) : '' };
+}
+
+/** The math font's rule, which the sandboxed bundle replaces by the font's bytes (src/pages/embed-sandboxed.ts says why). */
+const FONT_FACE = /@font-face\{font-family:QE Math;[^}]*\}/g;
+
+async function buildSandboxedFiles(): Promise<SandboxedFiles> {
+  const [boot, sandboxed] = await Promise.all([buildClassic(EMBED_BOOT), buildClassic(EMBED_SANDBOXED)]);
+  if (boot.style || !sandboxed.style) throw new Error('the embed bootstrap must have no stylesheet, the sandboxed bundle one');
+  const faces = sandboxed.style.match(FONT_FACE)?.length ?? 0;
+  if (faces !== 1) throw new Error(`the sandboxed stylesheet should declare the math font once, not ${faces} times`);
+  return { boot: boot.script, script: sandboxed.script, style: sandboxed.style.replace(FONT_FACE, '') };
+}
+
+/**
+ * The folder build's embed.html, for ordinary frames and for frames sandboxed without allow-same-origin alike (see
+ * src/pages/embed-boot.ts): its module tags leave the page for the classic bootstrap's data attributes, which load
+ * them as they were, or else the sandboxed bundle. Both classic builds start with the site's, to overlap it. The
+ * stylesheets lose `crossorigin`, so that they load in either frame (same-origin, they load as before).
+ */
+function sandboxedEmbed(): Plugin {
+  let files: Promise<SandboxedFiles> | undefined;
+  return {
+    name: 'quaternion-explainer:sandboxed-embed',
+    apply: 'build',
+    enforce: 'post',
+    buildStart() {
+      files = buildSandboxedFiles();
+      // Awaited in generateBundle; a failure before it must not go unhandled.
+      files.catch(() => undefined);
+    },
+    generateBundle: {
+      order: 'post',
+      async handler(_options, bundle) {
+        const page = bundle[EMBED_PAGE];
+        if (page?.type !== 'asset' || typeof page.source !== 'string') this.error(`${EMBED_PAGE} is missing`);
+        const { boot, script, style } = await files!;
+        const asset = (name: string, source: string): string => `./${this.getFileName(this.emitFile({ type: 'asset', name, source }))}`;
+        const html = page.source;
+        const entries = [...html.matchAll(MODULE_ENTRY)].map((m) => m[1]!);
+        if (entries.length !== 1) this.error(`${EMBED_PAGE} should have one module entry, not ${entries.length}`);
+        const attributes = {
+          'data-module': entries[0]!,
+          'data-modulepreload': [...html.matchAll(MODULE_PRELOAD)].map((m) => m[1]!).join(' '),
+          'data-sandboxed-script': asset('embed-sandboxed.js', script),
+          'data-sandboxed-style': asset('embed-sandboxed.css', style),
+        };
+        const tag = `<script defer src="${asset('embed-boot.js', boot)}"${Object.entries(attributes).map(([k, v]) => ` ${k}="${v}"`).join('')}></script>`;
+        page.source = html
+          .replace(MODULE_ENTRY, (m) => m.replace(/<script[^]*/, tag))
+          .replace(MODULE_PRELOAD, '')
+          .replace(/<link rel="stylesheet" crossorigin href=/g, '<link rel="stylesheet" href=');
+      },
+    },
+  };
+}
+
 /**
  * The policy the README and the instructors' page document: no inline script or style at all;
  * img-src data:/blob: for the favicon stub and a picture the reader opens in the colour demo.
@@ -187,7 +273,42 @@ const DEMO_GROUPS = [
   },
 ];
 
+/**
+ * One classic script (IIFE, every import() inlined) and its one stylesheet, the math font inside, all to be fetched
+ * without CORS: the sandboxed embed (`--mode sandboxed`, which writes dist-sandboxed/ to look at) and the embed
+ * bootstrap. The folder build makes both in memory (sandboxedEmbed above).
+ */
+function classicConfig(entry: string, write: boolean): UserConfig {
+  return {
+    root: src,
+    base: './',
+    publicDir: false,
+    plugins: [],
+    build: {
+      outDir: resolve(import.meta.dirname, 'dist-sandboxed'),
+      emptyOutDir: true,
+      write,
+      target: 'es2022',
+      assetsInlineLimit: Number.MAX_SAFE_INTEGER,
+      cssCodeSplit: false,
+      modulePreload: false,
+      // three.js's licence is in the folder build's licenses.txt, beside this script.
+      license: false,
+      // One file holds every demo and three.js: its weight is measured in tests/e2e/sandbox.spec.ts.
+      chunkSizeWarningLimit: 2000,
+      rolldownOptions: {
+        input: entry,
+        output: { format: 'iife', codeSplitting: false },
+        // Vite passes import.meta.url to its preload helper at each import(); inlined, the helper has nothing to
+        // preload and never reads it, so its emptiness here is harmless.
+        onLog: (level, log, handler) => (log.code === 'EMPTY_IMPORT_META' ? undefined : handler(level, log)),
+      },
+    },
+  };
+}
+
 export default defineConfig(({ mode }) => {
+  if (mode === 'sandboxed') return classicConfig(EMBED_SANDBOXED, true);
   const single = mode === 'single';
   // QE_OUT_DIR lets several builds run side by side (each with its own E2E_DIST for the tests).
   const outDir = resolve(import.meta.dirname, process.env.QE_OUT_DIR ?? (single ? 'dist-single' : 'dist'));
@@ -197,7 +318,7 @@ export default defineConfig(({ mode }) => {
     publicDir: single ? false : resolve(import.meta.dirname, 'public'),
     // A multi-page site: a missing file is a 404, never index.html (the single-page fallback).
     appType: 'mpa',
-    plugins: [prerender(src), previewHeaders(mode === 'csp'), ...(single ? singleFile() : [licences()])],
+    plugins: [prerender(src), previewHeaders(mode === 'csp'), ...(single ? singleFile() : [licences(), sandboxedEmbed()])],
     build: {
       outDir,
       emptyOutDir: true,

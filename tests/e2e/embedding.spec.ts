@@ -7,7 +7,7 @@ import { pathToFileURL } from 'node:url';
 import type { Frame, Page } from '@playwright/test';
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countOnScreen, DIST, expect, hexToRgb, projectInTest, settle, SINGLE_FILE, subfolderBase, test, waitForPane } from './fixtures/index.ts';
+import { countOnScreen, DEMO_IDS, DIST, expect, hexToRgb, projectInTest, settle, SINGLE_FILE, subfolderBase, test, waitForPane } from './fixtures/index.ts';
 
 const ORANGE = hexToRgb(LIGHT.output);
 const PREFIX = 'quaternion-explainer:';
@@ -183,7 +183,7 @@ test('the embed dialog gives a snippet that shows the same state in a page of it
   await expect(frame.locator('.demo-summary')).toHaveText('j rotated 135° about k gives (−0.707, −0.707, 0).');
 });
 
-test('the single file opened from disk renders a demo and a slider changes it', async ({ page }) => {
+test('the single file opened from disk renders a demo and a slider changes it, and its list of demos is itself', async ({ page }) => {
   const file = SINGLE_FILE;
   expect(existsSync(file), 'npm run build:single first').toBe(true);
   await page.goto(`${pathToFileURL(file).href}?demo=rotate-vector`);
@@ -201,6 +201,10 @@ test('the single file opened from disk renders a demo and a slider changes it', 
   await page.goto(`${pathToFileURL(file).href}#demo-rotate-vector`);
   await expect(page.locator('h1')).toHaveText('Quaternions as a rotation operator');
   await waitForPane(page, 'rotate-vector/main');
+  // Its list of demos is the same file too (the folder build's embed.html is not beside it), and lists them all.
+  await page.getByRole('link', { name: 'All demos, one at a time' }).click();
+  await expect(page).toHaveURL(`${pathToFileURL(file).href}?demo=`);
+  await expect(page.locator('.demo-list li')).toHaveCount(DEMO_IDS.length);
 });
 
 test('the built site and the single file carry the licences: the project’s, three.js’s and the math font’s', async ({ request }) => {
