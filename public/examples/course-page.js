@@ -2,7 +2,8 @@
 // postMessage API (protocol 1) and shows what they answer, and keeps the score of the embedded
 // question from its answer messages. Written as a course author would, the safe way: each frame's address
 // names this page's origin (parentOrigin), messages go to the frame's own origin (never '*'), the buttons wait
-// for the demo's ready, and what is shown is read from the demo's state.
+// for the demo's ready, what is shown is read from the demo's state, and each frame takes the height its content
+// reports (resize).
 'use strict';
 
 const PREFIX = 'quaternion-explainer:';
@@ -106,6 +107,12 @@ window.addEventListener('message', (event) => {
   if (!data || typeof data.type !== 'string' || !data.type.startsWith(PREFIX)) return;
   const frame = [...document.querySelectorAll('iframe')].find((f) => f.contentWindow === event.source && frameOrigin(f) === event.origin);
   if (!frame) return;
+  // A frame says how tall its content is: it takes that height, as its height attribute (a page whose policy refuses
+  // inline styles still allows that), so that it needs no scroll bar of its own. Not logged: it comes often.
+  if (data.type === PREFIX + 'resize') {
+    if (typeof data.height === 'number' && data.height > 0) frame.height = String(Math.ceil(data.height));
+    return;
+  }
   if (data.type === PREFIX + 'answer') {
     if (!isAnswer(data)) return;
     recordAnswer(data);

@@ -5,6 +5,8 @@
 //                 error { demo, errors: { <param>: <why> }, message }   (in reply to a set with invalid values, and to
 //                       any malformed request: then errors is {})
 //                 answer { demo, question, correct, attempts, answer, seed }   (with questions: after each checked answer)
+//                 resize { demo, height }   (the page's content height in CSS pixels, rounded up: when it changes, at
+//                       most once a frame; for a course page's script that sizes the frame to it)
 //   With questions (embed.html?question=<id> or ?questions=<part>), ready names them (question: <id>, or
 //   questions: [<id>, …]) and every state carries questions: { <id>: { seed, attempts, correct, answered } }.
 //   host → frame: get {}                 → state
@@ -30,7 +32,7 @@ export const PROTOCOL_VERSION = 1;
 /** How many requests wait for the demo to be ready; one more is answered at once with an error. */
 export const QUEUE_LIMIT = 100;
 
-type Verb = 'ready' | 'state' | 'error' | 'answer';
+type Verb = 'ready' | 'state' | 'error' | 'answer' | 'resize';
 /** What the frame itself posts: a message of these types reaching the frame is not a request, and gets no reply. */
 const FRAME_VERBS: readonly string[] = ['ready', 'state', 'error', 'answer', 'resize'];
 
@@ -208,7 +210,15 @@ export interface EmbedBridge {
   attach(what: Attached): () => void;
   /** The page shows no demo (an unknown id, a failed load): every request, waiting or to come, gets this error. */
   refuse(message: string): void;
+  /**
+   * Posts resize { height } now and whenever the height of `root` (the page's content) changes, in whole CSS pixels
+   * rounded up (a fraction cut off would give the frame a scroll bar), to where ready and state go. Returns a stop.
+   */
+  reportHeight(root?: Element): () => void;
 }
+
+/** The height of the page's content, in whole pixels rounded up: the box of the root, not the frame's viewport. */
+const contentHeight = (root: Element): number => Math.ceil(root.getBoundingClientRect().height);
 
 /**
  * Listens to the host page from the start, before the demo is mounted: requests wait until attach() and are
@@ -291,6 +301,23 @@ export function openEmbedApi(parent: ParentOrigins, target: Window = window.pare
     refuse(message) {
       refusal = message;
       drain();
+    },
+    reportHeight(root = document.documentElement) {
+      if (!inFrame || typeof ResizeObserver === 'undefined') return () => undefined;
+      let last = -1;
+      const report = (): void => {
+        const height = contentHeight(root);
+        if (height === last) return;
+        last = height;
+        post('resize', { height }, null);
+      };
+      // Now, measured: a frame of another site out of sight is not rendered (Chromium throttles it), so the observer
+      // would say nothing until the reader scrolls to it, and the course page would keep the code's height till then.
+      report();
+      // Then after each layout that changes the root's box, at most once a frame; a change of width alone is not posted.
+      const observer = new ResizeObserver(report);
+      observer.observe(root);
+      return () => observer.disconnect();
     },
   };
 }

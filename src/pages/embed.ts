@@ -66,7 +66,10 @@ function noticesAtTop(figure: HTMLElement, own: readonly string[]): string[] {
 }
 
 if (search.has('question') || search.has('questions')) {
-  void import('./embed-questions.ts').then(({ embedQuestions }) => embedQuestions(main, search, { api, problems: pageProblems, pageParams: PAGE_PARAMS })).then(addDisplay);
+  void import('./embed-questions.ts')
+    .then(({ embedQuestions }) => embedQuestions(main, search, { api, problems: pageProblems, pageParams: PAGE_PARAMS }))
+    .then(addDisplay)
+    .then(() => api.reportHeight());
 } else if (isDemoId(id)) {
   const figure = h('figure', { class: 'demo', id: `demo-${id}`, 'data-demo': id });
   main.replaceChildren(figure);
@@ -78,6 +81,8 @@ if (search.has('question') || search.has('questions')) {
       const notices = noticesAtTop(figure, [...unknownParams(search, known, demo.id), ...pageProblems]);
       api.attach({ demo, notices });
       addDisplay();
+      // From now on the frame tells the course page its content's height (resize), for an auto-height script.
+      api.reportHeight();
     },
     (err: unknown) => {
       api.refuse(`The demo could not be loaded (${err instanceof Error ? err.message : String(err)}).`);

@@ -1,9 +1,14 @@
-// The "Embed" dialog: a size choice, the iframe snippet for the demo in its current state, a copy
-// button and a live preview (the snippet itself, in a frame). The snippet's address is the embed
-// page beside the page the reader is on, so it works wherever the site is hosted.
+// The "Embed" dialog: a size and a height choice, the code for the demo in its current state, a copy button and a
+// live preview (the iframe itself). The code's address is the embed page beside the page the reader is on, so it works
+// wherever the site is hosted, and it names every parameter, defaults included, so that the frame stays as it is.
+// The code is attributes only, no inline style: a course page whose Content-Security-Policy says style-src 'self'
+// would refuse a style attribute, and the frame would lose its border rule and its max-width.
 import type { AnyDemo, AnyParams } from '../demos/contract.ts';
+import { serialize } from '../params/schema.ts';
+import { queryString } from '../params/url.ts';
 import { h, uid } from '../dom/dom.ts';
 import { linkFor } from './links.ts';
+import './embed-dialog.css';
 
 export const EMBED_SIZES = [
   { value: 'small', label: 'Small (400 × 720)', width: '400', height: '720' },
@@ -12,75 +17,176 @@ export const EMBED_SIZES = [
 ] as const;
 export type EmbedSize = (typeof EMBED_SIZES)[number]['value'];
 
+export const EMBED_HEIGHTS = [
+  { value: 'fixed', label: 'Fixed (the size’s height)' },
+  { value: 'auto', label: 'Automatic: the frame follows its content (adds a short script)' },
+] as const;
+export type EmbedHeight = (typeof EMBED_HEIGHTS)[number]['value'];
+
+/**
+ * What the frame may use: the clipboard, for its "Copy link" (a frame of another site may not write to it unless its
+ * page allows it). Full screen comes from allowfullscreen, which every browser reads: "fullscreen" here as well would
+ * make Chromium warn in the course page's console that allow takes precedence over allowfullscreen.
+ */
+export const FRAME_ALLOW = 'clipboard-write';
+
 /** Escapes text for an HTML attribute value in double quotes. */
 export function escapeAttribute(text: string): string {
   return text.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
 }
 
+const sizeOf = (size: EmbedSize): (typeof EMBED_SIZES)[number] => EMBED_SIZES.find((x) => x.value === size) ?? EMBED_SIZES[1];
+
 /**
  * The iframe snippet of an address of the embed page, at a size: the one shape of every snippet the site gives (a
- * demo's, a question's, a section's questions). No sandbox attribute (see the README).
+ * demo's, a question's, a section's questions). Attributes only (see above). frameborder="0" takes away the browser's
+ * own 2 px border, which would make a width="100%" frame 4 px wider than its column; the host page's CSS can still
+ * draw a border of its own. No sandbox attribute (see the README).
  */
 export function frameSnippet(src: string, title: string, size: EmbedSize): string {
-  const s = EMBED_SIZES.find((x) => x.value === size) ?? EMBED_SIZES[1];
-  const style = s.value === 'full' ? ' style="width:100%;max-width:100%;border:0"' : ' style="border:0;max-width:100%"';
-  return `<iframe src="${escapeAttribute(src)}" title="${escapeAttribute(title)}" width="${s.width}" height="${s.height}"${style} loading="lazy" allowfullscreen></iframe>`;
+  const s = sizeOf(size);
+  return `<iframe src="${escapeAttribute(src)}" title="${escapeAttribute(title)}" width="${s.width}" height="${s.height}" frameborder="0" allow="${FRAME_ALLOW}" loading="lazy" allowfullscreen></iframe>`;
 }
 
-/** The iframe snippet for a demo in a state, at a size. */
-export function embedSnippet(demo: AnyDemo, params: Readonly<AnyParams>, size: EmbedSize, base: string): string {
-  return frameSnippet(linkFor(demo, params, 'embed', base), `${demo.title} (interactive demo)`, size);
+/**
+ * The embed address of a demo in a state with every parameter written, defaults included (a default left out would
+ * change the embed if that default ever changed), then what linkFor adds (the page's look).
+ */
+export function embedLink(demo: AnyDemo, params: Readonly<AnyParams>, base: string): string {
+  const url = new URL(linkFor(demo, params, 'embed', base));
+  const search = new URLSearchParams({ demo: demo.id });
+  for (const spec of demo.params) search.set(spec.name, serialize(spec, params[spec.name] ?? spec.default));
+  for (const [k, v] of url.searchParams) if (!search.has(k)) search.set(k, v);
+  url.search = queryString(search);
+  return url.href;
+}
+
+/**
+ * The script that sizes frames of the embed page at `origin` to the height each reports (its resize message), as the
+ * course page runs it: it sets the iframe's height attribute, not its style (a strict page refuses inline styles).
+ * It finds the frame by the window that wrote, so one copy serves every frame of the page, and a second copy
+ * (pasted with a second demo) only sets the same height again. (An origin, scheme, host and port, has no quote.)
+ */
+/** The script tags, made when the page runs: written out, "</script>" would end the single file's inlined script
+ * early (a minifier writes even "<\/script>" back as "</script>"), and its build checks that no inlined code holds
+ * either tag. */
+const LT = String.fromCharCode(60);
+const OPEN_SCRIPT = `${LT}script>`;
+const CLOSE_SCRIPT = `${LT}/script>`;
+
+export function autoHeightScript(origin: string): string {
+  return `${OPEN_SCRIPT}
+// Each frame from ${origin} takes the height of its content, as it reports it.
+addEventListener('message', function (event) {
+  var data = event.data;
+  if (event.origin !== '${origin}' || !data || data.type !== 'quaternion-explainer:resize') return;
+  if (typeof data.height !== 'number' || !(data.height > 0)) return;
+  document.querySelectorAll('iframe').forEach(function (frame) {
+    if (frame.contentWindow === event.source) frame.height = String(Math.ceil(data.height));
+  });
+});
+${CLOSE_SCRIPT}`;
+}
+
+/** The code for a demo in a state, at a size: the iframe, and with an automatic height the script after it. */
+export function embedSnippet(demo: AnyDemo, params: Readonly<AnyParams>, size: EmbedSize, base: string, height: EmbedHeight = 'fixed'): string {
+  const src = embedLink(demo, params, base);
+  const frame = frameSnippet(src, `${demo.title} (interactive demo)`, size);
+  return height === 'auto' ? `${frame}\n${autoHeightScript(new URL(src).origin)}` : frame;
+}
+
+/** A fieldset of radio buttons, one per choice; `choose` hears the one chosen. */
+function choiceGroup<V extends string>(name: string, legend: string, choices: readonly { value: V; label: string }[], initial: V, choose: (v: V) => void): HTMLElement {
+  const radios = choices.map((c) => {
+    const input = h('input', { type: 'radio', name, value: c.value, checked: c.value === initial });
+    input.addEventListener('change', () => {
+      if (input.checked) choose(c.value);
+    });
+    return h('label', { class: 'radio' }, input, h('span', {}, c.label));
+  });
+  return h('fieldset', { class: 'control' }, h('legend', { class: 'control-label' }, legend), h('div', { class: 'radio-group' }, ...radios));
+}
+
+/** What the dialog says under the code: the attributes, how to keep a fixed width on a phone, the script. */
+function embedNotes(): HTMLElement {
+  const code = (text: string): HTMLElement => h('code', {}, text);
+  return h(
+    'ul',
+    { class: 'embed-notes' },
+    h(
+      'li',
+      {},
+      'The code has attributes only, no inline style, so it works on a page whose Content-Security-Policy refuses inline styles. ',
+      'A fixed width wider than the column is cut off on a phone: choose Full width, or add ',
+      code('iframe { max-width: 100%; }'),
+      ' to your page’s own style sheet. The frame has no border; your style sheet can give it one (an outline takes no room from it).',
+    ),
+    h(
+      'li',
+      {},
+      'Automatic height: the script sets each frame’s ',
+      code('height'),
+      ' to the height its demo reports (the API’s resize message). One copy serves every demo on the page, and a second does no harm. Where the page refuses inline scripts, put the lines between the script tags in a file of your site and load it with ',
+      code(`${LT}script src="…">`),
+      '.',
+    ),
+    h('li', {}, code(`allow="${FRAME_ALLOW}"`), ' lets the demo’s Copy link write to the clipboard; ', code('allowfullscreen'), ' lets it go full screen.'),
+  );
+}
+
+/** The code field as tall as its text, so that the whole code shows (the script too): what is copied is what is read. */
+function fitRows(area: HTMLTextAreaElement): void {
+  area.rows = 3;
+  while (area.scrollHeight > area.clientHeight && area.rows < 60) area.rows += 1;
 }
 
 /** Opens the dialog for `demo` in state `params`; returns the dialog element (removed on close). */
 export function openEmbedDialog(demo: AnyDemo, params: Readonly<AnyParams>, opener: HTMLElement): HTMLDialogElement {
   const id = uid(`embed-${demo.id}`);
   let size: EmbedSize = 'medium';
-  const code = h('textarea', { id: `${id}-code`, class: 'embed-code', readonly: true, rows: 5, spellcheck: 'false' });
+  let height: EmbedHeight = 'fixed';
+  const code = h('textarea', { id: `${id}-code`, class: 'embed-code', readonly: true, rows: 3, spellcheck: 'false' });
   const status = h('span', { class: 'copy-status', role: 'status' });
   const preview = h('div', { class: 'embed-preview' });
-  const sizes = h(
-    'fieldset',
-    { class: 'control' },
-    h('legend', { class: 'control-label' }, 'Size'),
-    h(
-      'div',
-      { class: 'radio-group' },
-      ...EMBED_SIZES.map((s) => {
-        const input = h('input', { type: 'radio', name: `${id}-size`, value: s.value, checked: s.value === size });
-        input.addEventListener('change', () => {
-          if (!input.checked) return;
-          size = s.value;
-          refresh();
-        });
-        return h('label', { class: 'radio' }, input, h('span', {}, s.label));
-      }),
-    ),
-  );
+  const sizes = choiceGroup(`${id}-size`, 'Size', EMBED_SIZES, size, (v) => {
+    size = v;
+    showCode();
+    showPreview();
+  });
+  const heights = choiceGroup(`${id}-height`, 'Height', EMBED_HEIGHTS, height, (v) => {
+    height = v;
+    showCode();
+  });
   const copy = h('button', { type: 'button', class: 'action' }, 'Copy code');
   const close = h('button', { type: 'button', class: 'action' }, 'Close');
   const dialog = h(
     'dialog',
     { class: 'embed-dialog', 'aria-labelledby': `${id}-title` },
     h('h2', { id: `${id}-title`, class: 'embed-dialog-title' }, `Embed “${demo.title}”`),
-    h('p', {}, 'Paste this code into a course page (an LMS, a wiki, slides). The frame opens the demo in the state it is in now.'),
+    h('p', {}, 'Paste this code into a course page (an LMS, a wiki, slides). The frame opens the demo in the state it is in now, every parameter written in its address.'),
     sizes,
+    heights,
     h('label', { for: code.id, class: 'control-label' }, 'Code'),
     code,
     h('div', { class: 'demo-actions' }, copy, close, status),
+    embedNotes(),
     h('h3', { class: 'embed-preview-title' }, 'Preview'),
     preview,
   );
 
-  function refresh(): void {
-    code.value = embedSnippet(demo, params, size, location.href);
-    const s = EMBED_SIZES.find((x) => x.value === size)!;
+  function showCode(): void {
+    code.value = embedSnippet(demo, params, size, location.href, height);
+    if (dialog.isConnected) fitRows(code);
+  }
+  function showPreview(): void {
+    const s = sizeOf(size);
     const frame = h('iframe', {
-      src: linkFor(demo, params, 'embed', location.href),
+      src: embedLink(demo, params, location.href),
       title: `${demo.title} (preview of the embedded demo)`,
       width: s.width,
       height: s.height,
       loading: 'lazy',
+      allow: FRAME_ALLOW,
       allowfullscreen: true,
       class: 'embed-preview-frame',
     });
@@ -99,9 +205,13 @@ export function openEmbedDialog(demo: AnyDemo, params: Readonly<AnyParams>, open
     dialog.remove();
     opener.focus();
   });
-  refresh();
+  showCode();
+  showPreview();
   document.body.append(dialog);
   dialog.showModal();
-  code.focus();
+  fitRows(code);
+  // The code field has the focus, but the dialog opens at its top: on a phone the field, as tall as its code, would
+  // otherwise scroll the title and the choices out of sight.
+  code.focus({ preventScroll: true });
   return dialog;
 }

@@ -69,7 +69,8 @@ test('the API from a course page on another origin: requests before ready, error
   let asked!: () => void;
   const modelAsked = new Promise<void>((r) => (asked = r));
   await page.route(/\/assets\/demos-[^/]*\.js$/, async (route) => {
-    asked();
+    // The driven frame's own request: its page is listening once it asks for its demo (the other frames may ask first).
+    if (route.request().frame().url().includes('angel=3')) asked();
     await held;
     await route.continue();
   });
@@ -93,7 +94,7 @@ test('the API from a course page on another origin: requests before ready, error
   release();
   await page.waitForFunction(() => (window as unknown as { __messages: { id?: unknown }[] }).__messages.some((m) => m.id === 9));
 
-  const driven = (await received(page)).filter((m) => m.frame === 'driven');
+  const driven = (await received(page)).filter((m) => m.frame === 'driven' && m.type !== `${PREFIX}resize`);
   // ready first, then every request answered in the order sent; the two bad ids answered without one.
   expect(driven.map((m) => [m.type.slice(PREFIX.length), m.id ?? null])).toEqual([
     ['ready', null],

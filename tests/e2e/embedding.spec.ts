@@ -167,7 +167,8 @@ test('the embed dialog gives a snippet that shows the same state in a page of it
   await expect(dialog).toBeVisible();
   await dialog.getByRole('radio', { name: /Small/ }).check();
   const snippet = await dialog.getByRole('textbox', { name: 'Code' }).inputValue();
-  expect(snippet).toMatch(/^<iframe src="http:\/\/127\.0\.0\.1:\d+\/embed\.html\?demo=rotate-vector&amp;axis=0,0,1&amp;angle=135" title="[^"]+" width="400" height="720"[^>]* loading="lazy" allowfullscreen><\/iframe>$/);
+  expect(snippet).toMatch(/^<iframe src="http:\/\/127\.0\.0\.1:\d+\/embed\.html\?demo=rotate-vector&amp;axis=0,0,1&amp;angle=135&amp;encoding=half&amp;v=0,1,0&amp;operator=qvq\*" title="[^"]+" width="400" height="720"[^>]* loading="lazy" allowfullscreen><\/iframe>$/);
+  expect(snippet, 'attributes only: a strict host page refuses inline styles').not.toContain('style=');
   expect(snippet).not.toContain('sandbox');
   await dialog.getByRole('button', { name: 'Copy code' }).click();
   await expect(dialog.getByRole('status')).toHaveText('Code copied.');
