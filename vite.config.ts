@@ -237,7 +237,8 @@ export const DEMO_PARTS: Readonly<Record<string, string>> = {
 };
 const DEMO_FILE = /[\\/]src[\\/]demos[\\/]([a-z-]+)[\\/]([\w.-]+)$/;
 const CORE_CODE = /[\\/]src[\\/](math|tex|params)[\\/]|[\\/]src[\\/]demos[\\/](common[\\/]|contract\.ts$)/;
-const VIEW_CODE = /[\\/]node_modules[\\/]three[\\/]|[\\/]src[\\/]stage[\\/]/;
+// Not src/stage/snapshot.ts, which Save image and Copy image load at their first click.
+const VIEW_CODE = /[\\/]node_modules[\\/]three[\\/]|[\\/]src[\\/]stage[\\/](?!snapshot\.ts$)/;
 const QUESTION_PART = /[\\/]src[\\/]questions[\\/](s[1-7])\.ts$/;
 const QUESTION_PROGRESS = /[\\/]src[\\/](ui[\\/]progress|questions[\\/]seed|pages[\\/]progress-summary)\.ts$/;
 // Not src/questions/index.ts, which imports every part at once (the embed and instructors' pages use it).

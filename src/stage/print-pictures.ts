@@ -28,22 +28,31 @@ export type DrawEachPane = (take: (picture: PanePicture) => void) => void;
 
 const PICTURE_CLASS = 'print-picture';
 
-function copyOf(picture: PanePicture): HTMLCanvasElement {
+/** A picture copied at once into a 2D canvas of its size, on `background` if given (else clear where the scene drew
+ * nothing, as on the stage's canvas). */
+export function pictureCanvas(picture: PanePicture, background?: string): HTMLCanvasElement {
   const copy = document.createElement('canvas');
-  copy.className = PICTURE_CLASS;
-  copy.setAttribute('aria-hidden', 'true');
   copy.width = picture.width;
   copy.height = picture.height;
-  copy.style.top = `${100 * picture.top}%`;
-  copy.style.height = `${100 * picture.share}%`;
   const context = copy.getContext('2d');
   if (context) {
-    // The views are drawn on a clear canvas over the card: on paper the card is white, so the picture brings the
-    // background its colours were chosen against.
-    context.fillStyle = currentPalette().background;
-    context.fillRect(0, 0, copy.width, copy.height);
+    if (background) {
+      context.fillStyle = background;
+      context.fillRect(0, 0, copy.width, copy.height);
+    }
     context.drawImage(picture.source, picture.sx, picture.sy, picture.width, picture.height, 0, 0, copy.width, copy.height);
   }
+  return copy;
+}
+
+function copyOf(picture: PanePicture): HTMLCanvasElement {
+  // The views are drawn on a clear canvas over the card: on paper the card is white, so the picture brings the
+  // background its colours were chosen against.
+  const copy = pictureCanvas(picture, currentPalette().background);
+  copy.className = PICTURE_CLASS;
+  copy.setAttribute('aria-hidden', 'true');
+  copy.style.top = `${100 * picture.top}%`;
+  copy.style.height = `${100 * picture.share}%`;
   return copy;
 }
 

@@ -2,32 +2,11 @@
 // pictures()), put together as the page lays them out, on the page's background with the panes' borders and the
 // captions laid over them, then encoded as a PNG and named after the demo and its state. The stage's canvas is
 // clear where no scene draws (the card shows through it on the page), so the background is painted here first:
-// the PNG is opaque, in the colours the reader sees.
+// the PNG is opaque, in the colours the reader sees. Loaded at the first click on Save or Copy, not with the views.
 import { writeUrlParams } from '../params/url.ts';
 import type { ParamValue, Schema } from '../params/schema.ts';
 import { currentPalette } from './palette.ts';
-import type { PanePicture } from './print-pictures.ts';
-
-/** One pane's picture, drawn again for keeping: transparent where the scene drew nothing, as on the stage's canvas. */
-export interface PaneCopy {
-  /** The pane's element in the page. */
-  readonly element: HTMLElement;
-  readonly canvas: HTMLCanvasElement;
-  /** How many of the copy's pixels make one CSS pixel of the page. */
-  readonly density: number;
-  /** Where the picture starts in its element, as a share of the element's height (below an inset's caption). */
-  readonly top: number;
-}
-
-/** Copies a picture the stage has just drawn (it is gone once the task that drew it ends), `density` pixels a CSS
- * pixel. */
-export function copyPicture(picture: PanePicture, density: number): PaneCopy {
-  const canvas = document.createElement('canvas');
-  canvas.width = picture.width;
-  canvas.height = picture.height;
-  canvas.getContext('2d')?.drawImage(picture.source, picture.sx, picture.sy, picture.width, picture.height, 0, 0, picture.width, picture.height);
-  return { element: picture.element, canvas, density, top: picture.top };
-}
+import type { PaneCopy } from './stage.ts';
 
 interface Box {
   left: number;

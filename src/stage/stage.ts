@@ -7,8 +7,7 @@ import type { Vec3 } from '../math/index.ts';
 import { OrbitRig } from './orbit.ts';
 import { fitCamera, pictureBox, type PictureBox } from './pane-fit.ts';
 import { layoutLabels, type ScreenBox } from './primitives/label-placement.ts';
-import { printPictures, type PanePicture } from './print-pictures.ts';
-import { copyPicture, type PaneCopy } from './snapshot.ts';
+import { pictureCanvas, printPictures, type PanePicture } from './print-pictures.ts';
 import type { Pane } from './view.ts';
 
 export interface PaneHandle {
@@ -21,6 +20,18 @@ export interface PaneHandle {
   /** Lets touch gestures turn the view (otherwise a swipe scrolls the page). */
   setTouchEngaged(engaged: boolean): void;
   remove(): void;
+}
+
+/** One pane's picture, drawn again for keeping (Stage.pictures; snapshot.ts puts them together): transparent where
+ * the scene drew nothing, as on the stage's canvas. */
+export interface PaneCopy {
+  /** The pane's element in the page. */
+  readonly element: HTMLElement;
+  readonly canvas: HTMLCanvasElement;
+  /** How many of the copy's pixels make one CSS pixel of the page. */
+  readonly density: number;
+  /** Where the picture starts in its element, as a share of the element's height (below an inset's caption). */
+  readonly top: number;
 }
 
 export interface StageEvents {
@@ -343,7 +354,7 @@ function createStage(): Stage | null {
       if (contextLost) return [];
       const chosen = elements.flatMap((element) => [...panes.byKey.values()].filter((p) => p.element === element));
       const copies: PaneCopy[] = [];
-      drawEachLarger(renderer, chosen, scale, (picture) => copies.push(copyPicture(picture, renderer.getPixelRatio())));
+      drawEachLarger(renderer, chosen, scale, (picture) => copies.push({ element: picture.element, canvas: pictureCanvas(picture), density: renderer.getPixelRatio(), top: picture.top }));
       drawFrame();
       return copies;
     },

@@ -22,25 +22,18 @@ export const VIEW_CONCEALED_TEXT = 'The picture is hidden until you answer the q
 export const NO_WEBGL_TEXT =
   'The 3D view needs WebGL, which this browser did not provide. Everything else in this demo works: the controls, the numbers and the sentence below follow each other as usual.';
 
-/** The code a view needs: the stage (with three.js), its tracker, palette and pictures to keep, and the demo's scene. */
+/** The code a view needs: the stage (with three.js), its tracker and palette, and the demo's scene. */
 export type ViewCode = [
   typeof import('../stage/stage.ts'),
   typeof import('../stage/tracker.ts'),
   typeof import('../stage/palette.ts'),
-  typeof import('../stage/snapshot.ts'),
   (tools: ViewTools) => DemoView<AnyParams, Outputs>,
 ];
 
 /** Starts loading a demo's view code, or gives null for a demo without a view. */
 export function loadViewCode(demo: AnyDemo): Promise<ViewCode> | null {
   if (!demo.loadView) return null;
-  return Promise.all([
-    import('../stage/stage.ts'),
-    import('../stage/tracker.ts'),
-    import('../stage/palette.ts'),
-    import('../stage/snapshot.ts'),
-    demo.loadView(),
-  ]);
+  return Promise.all([import('../stage/stage.ts'), import('../stage/tracker.ts'), import('../stage/palette.ts'), demo.loadView()]);
 }
 
 /**
@@ -85,7 +78,7 @@ export function startView(box: HTMLElement, demo: AnyDemo, local: LocalState, no
 }
 
 function mountView(box: HTMLElement, demo: AnyDemo, local: LocalState, notify: Notify, code: ViewCode): MountedView | null {
-  const [{ getStage }, { ResourceTracker }, { currentScheme }, snapshot, factory] = code;
+  const [{ getStage }, { ResourceTracker }, { currentScheme }, factory] = code;
   const stage = getStage();
   if (!stage) {
     box.classList.add('demo-view--fallback');
@@ -98,7 +91,7 @@ function mountView(box: HTMLElement, demo: AnyDemo, local: LocalState, notify: N
   const touchButton = h('button', { type: 'button', class: 'action touch-toggle', 'aria-pressed': 'false' }, 'Turn with touch');
   const full = fullScreenButton(box.closest('figure'), notify);
   const shown = (): Shown | null => last && { panes: handles.map((p) => p.element), params: last.params };
-  const tools = h('div', { class: 'view-tools' }, resetButton, touchButton, full?.button, pictureButtons(stage, snapshot, demo, notify, shown));
+  const tools = h('div', { class: 'view-tools' }, resetButton, touchButton, full?.button, pictureButtons(stage, demo, notify, shown));
   const lostNotice = h('p', { class: 'view-lost', hidden: true }, 'The graphics context was lost. Restoring the 3D view…');
   const concealNote = h('p', { class: 'view-concealed', hidden: true }, VIEW_CONCEALED_TEXT);
   box.append(panesBox, concealNote, lostNotice, tools);
@@ -304,22 +297,24 @@ function pictureTools(items: readonly HTMLButtonElement[]): HTMLElement {
  * browser may write images to the clipboard, "Copy image", under the "Image" button. The picture is taken at the
  * click, then encoded; what fails is said in the view's notices, and the page goes on.
  */
-function pictureButtons(stage: Stage, snapshot: ViewCode[3], demo: AnyDemo, notify: Notify, shown: () => Shown | null): HTMLElement {
+function pictureButtons(stage: Stage, demo: AnyDemo, notify: Notify, shown: () => Shown | null): HTMLElement {
   const say = (text: string, kind: 'info' | 'warn' = 'info'): void => {
     notify(text, kind, 'picture');
   };
-  /** The view's PNG now, with its name; throws where there is no picture (the context lost, the view not shown). */
-  const png = (): { blob: Promise<Blob>; name: string } => {
+  /** The view's PNG now, with its name; fails where there is no picture (the context lost, the view not shown). The
+   * code that composes and names it loads at the first click (it is not needed to draw the views). */
+  const png = async (): Promise<{ blob: Blob; name: string }> => {
+    const snapshot = await import('../stage/snapshot.ts');
     const now = shown();
     const view = now && snapshot.composeView(stage.pictures(now.panes, PICTURE_SCALE));
     if (!now || !view) throw new Error('the view has no picture now');
-    return { blob: snapshot.pngOf(view), name: snapshot.pictureName(demo.id, demo.params, now.params) };
+    return { blob: await snapshot.pngOf(view), name: snapshot.pictureName(demo.id, demo.params, now.params) };
   };
   const save = h('button', { type: 'button', class: 'action', 'aria-label': 'Save image: download a PNG picture of the view as it is now' }, 'Save image');
   save.addEventListener('click', () => {
     void (async () => {
-      const { blob, name } = png();
-      const url = URL.createObjectURL(await blob);
+      const { blob, name } = await png();
+      const url = URL.createObjectURL(blob);
       const link = h('a', { href: url, download: name, hidden: true });
       save.after(link);
       link.click();
@@ -334,7 +329,7 @@ function pictureButtons(stage: Stage, snapshot: ViewCode[3], demo: AnyDemo, noti
   copy.addEventListener('click', () => {
     void (async () => {
       // The item is made at the click, its picture to follow: Safari writes only within the click itself.
-      await navigator.clipboard.write([new ClipboardItem({ 'image/png': png().blob })]);
+      await navigator.clipboard.write([new ClipboardItem({ 'image/png': png().then((p) => p.blob) })]);
       say('Image copied.');
     })().catch((err: unknown) => say(`The picture could not be copied (${reasonOf(err)}). Save image downloads it instead.`, 'warn'));
   });
