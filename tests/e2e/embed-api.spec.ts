@@ -3,7 +3,7 @@
 // a list of origins in parentOrigin is accepted; the address's ignored values and a wrong parentOrigin are said at
 // the top of a 720 × 560 frame, in ready's notices, and (parentOrigin) in a console warning. One page load.
 import type { Frame, Page } from '@playwright/test';
-import { expect, subfolderBase, test } from './fixtures/index.ts';
+import { expect, MESSAGE_LOG_SCRIPT, subfolderBase, test } from './fixtures/index.ts';
 
 const PREFIX = 'quaternion-explainer:';
 
@@ -34,13 +34,8 @@ async function openCoursePage(page: Page, site: string, hostBase: string): Promi
   const frames = Object.entries(FRAMES)
     .map(([id, src]) => `<iframe id="${id}" title="${id}" src="${site}/embed.html?${src(host)}" width="720" height="560"></iframe>`)
     .join('');
-  const script = `window.__messages = [];
-    window.addEventListener('message', (e) => {
-      const frame = [...document.querySelectorAll('iframe')].find((f) => f.contentWindow === e.source);
-      window.__messages.push({ frame: frame ? frame.id : '?', origin: e.origin, ...e.data });
-    });`;
   await page.goto(`${hostBase}licenses.txt`);
-  await page.setContent(`<!doctype html><html lang="en"><title>Course</title><script>${script}</script><body>${frames}</body></html>`, { waitUntil: 'commit' });
+  await page.setContent(`<!doctype html><html lang="en"><title>Course</title><script>${MESSAGE_LOG_SCRIPT}</script><body>${frames}</body></html>`, { waitUntil: 'commit' });
 }
 
 const received = (page: Page): Promise<Received[]> => page.evaluate(() => (window as unknown as { __messages: Received[] }).__messages.filter((m) => m.type?.startsWith('quaternion-explainer:')));

@@ -10,7 +10,7 @@ import { extname, join, normalize, sep } from 'node:path';
 import type { Frame, Page, Request } from '@playwright/test';
 import { Quaternion, Vector3 } from 'three';
 import { LIGHT } from '../../src/stage/palette.ts';
-import { countOnScreen, DIST, expect, hexToRgb, projectInTest, test, waitForPane } from './fixtures/index.ts';
+import { countOnScreen, DIST, expect, hexToRgb, MESSAGE_LOG_SCRIPT, projectInTest, test, waitForPane } from './fixtures/index.ts';
 
 const ORANGE = hexToRgb(LIGHT.output);
 const KEY = 'rotate-vector/main';
@@ -47,12 +47,7 @@ function coursePage(site: string): string {
   const frames = Object.entries(FRAMES)
     .map(([id, query]) => `<iframe id="${id}" title="${id}" ${id === 'sandboxed' ? 'sandbox="allow-scripts" ' : ''}src="${site}/embed.html?${query}" width="720" height="560" style="border: 0; display: block"></iframe>`)
     .join('');
-  const script = `window.__messages = [];
-    window.addEventListener('message', (e) => {
-      const frame = [...document.querySelectorAll('iframe')].find((f) => f.contentWindow === e.source);
-      window.__messages.push({ frame: frame ? frame.id : '?', origin: e.origin, ...e.data });
-    });`;
-  return `<!doctype html><html lang="en"><title>Course</title><script>${script}</script><body style="margin: 0">${frames}</body></html>`;
+  return `<!doctype html><html lang="en"><title>Course</title><script>${MESSAGE_LOG_SCRIPT}</script><body style="margin: 0">${frames}</body></html>`;
 }
 
 interface Received {
