@@ -108,4 +108,18 @@ export default tseslint.config(
       ],
     },
   },
+  // A demo's outputs-doc.ts (what each field of its outputs means) is read by the build alone (scripts/prerender.ts),
+  // for the instructors' page: a page that imported it would carry every sentence in the demos' chunks.
+  {
+    files: ['src/**/*.ts'],
+    rules: {
+      'no-restricted-syntax': [
+        'error',
+        {
+          selector: ':matches(ImportDeclaration, ImportExpression, ExportAllDeclaration, ExportNamedDeclaration)[source.value=/outputs-doc(\\.ts)?$/]',
+          message: "A demo's outputs-doc.ts is read by the build alone (scripts/prerender.ts), never by a page.",
+        },
+      ],
+    },
+  },
 );
