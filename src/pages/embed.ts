@@ -7,9 +7,12 @@ import { buildDisplayControls, startDisplay } from '../ui/display.ts';
 import { noticesIn, noticeTexts } from '../ui/notices.ts';
 import { embedderOrigin, logParentOrigin, openEmbedApi, readParentOrigin, unknownParams } from './embed-api.ts';
 import { DEMO_IDS, isDemoId, loadAllDemos, mountById } from './mount.ts';
+import { loadDemo } from '../demos/registry.ts';
+import { readControls, restrictControls, type ControlsReading } from '../ui/embed-controls.ts';
+import type { MountedDemo } from '../ui/demo-api.ts';
 
 /** What every embed page reads from its address, beside a demo's parameters or the questions'. */
-const PAGE_PARAMS = ['parentOrigin', 'theme', 'projector'] as const;
+const PAGE_PARAMS = ['parentOrigin', 'theme', 'projector', 'controls'] as const;
 
 const search = new URLSearchParams(location.search);
 const displayProblem = startDisplay(search);
@@ -49,7 +52,7 @@ async function listDemos(message: string, why: string): Promise<void> {
 }
 
 /** The page's look, under what it shows (a problem with it is said at the top). */
-const addDisplay = (): void => void main.append(buildDisplayControls());
+const addDisplay = (): HTMLElement => main.appendChild(buildDisplayControls());
 
 /**
  * Moves the demo's notices (the address's ignored values among them) from under its readouts to the top of the
@@ -65,6 +68,18 @@ function noticesAtTop(figure: HTMLElement, own: readonly string[]): string[] {
   return noticeTexts(list);
 }
 
+/**
+ * Mounts the demo with what controls= lets the reader change (read against the demo's schema, so before it mounts);
+ * restrict() then hides the rest and lays the demo out compactly, the page's look with it.
+ */
+async function mountRestricted(figure: HTMLElement, demoId: string): Promise<{ demo: MountedDemo; controls: ControlsReading; restrict: (display: HTMLElement) => void }> {
+  const definition = await loadDemo(demoId);
+  const controls = readControls(search.get('controls'), definition.params, demoId);
+  const demo = await mountById(figure, demoId, { mode: 'embed', search, ...(controls.allowed ? { controls: controls.allowed } : {}) });
+  const { allowed } = controls;
+  return { demo, controls, restrict: (display) => allowed && restrictControls(figure, definition, allowed, display) };
+}
+
 if (search.has('question') || search.has('questions')) {
   void import('./embed-questions.ts')
     .then(({ embedQuestions }) => embedQuestions(main, search, { api, problems: pageProblems, pageParams: PAGE_PARAMS }))
@@ -73,14 +88,14 @@ if (search.has('question') || search.has('questions')) {
 } else if (isDemoId(id)) {
   const figure = h('figure', { class: 'demo', id: `demo-${id}`, 'data-demo': id });
   main.replaceChildren(figure);
-  void mountById(figure, id, { mode: 'embed', search }).then(
-    (demo) => {
+  void mountRestricted(figure, id).then(
+    ({ demo, controls, restrict }) => {
       document.title = `${demo.title} — Quaternions as rotations`;
       main.setAttribute('aria-label', demo.title);
       const known = ['demo', ...PAGE_PARAMS, ...demo.schema.map((s) => s.name)];
-      const notices = noticesAtTop(figure, [...unknownParams(search, known, demo.id), ...pageProblems]);
+      const notices = noticesAtTop(figure, [...controls.notices, ...unknownParams(search, known, demo.id), ...pageProblems]);
       api.attach({ demo, notices });
-      addDisplay();
+      restrict(addDisplay());
       // From now on the frame tells the course page its content's height (resize), for an auto-height script.
       api.reportHeight();
     },

@@ -7,6 +7,7 @@ import type { AnyDemo, AnyParams } from '../demos/contract.ts';
 import { serialize } from '../params/schema.ts';
 import { queryString } from '../params/url.ts';
 import { h, uid } from '../dom/dom.ts';
+import { compactHeight, controlsValue, readerCanChange, type Allowed } from './embed-controls.ts';
 import { linkFor } from './links.ts';
 import './embed-dialog.css';
 
@@ -18,7 +19,7 @@ export const EMBED_SIZES = [
 export type EmbedSize = (typeof EMBED_SIZES)[number]['value'];
 
 export const EMBED_HEIGHTS = [
-  { value: 'fixed', label: 'Fixed (the size’s height)' },
+  { value: 'fixed', label: 'Fixed (the size’s height, or the compact layout’s with fewer controls)' },
   { value: 'auto', label: 'Automatic: the frame follows its content (adds a short script)' },
 ] as const;
 export type EmbedHeight = (typeof EMBED_HEIGHTS)[number]['value'];
@@ -43,19 +44,22 @@ const sizeOf = (size: EmbedSize): (typeof EMBED_SIZES)[number] => EMBED_SIZES.fi
  * own 2 px border, which would make a width="100%" frame 4 px wider than its column; the host page's CSS can still
  * draw a border of its own. No sandbox attribute (see the README).
  */
-export function frameSnippet(src: string, title: string, size: EmbedSize): string {
+export function frameSnippet(src: string, title: string, size: EmbedSize, height: string = sizeOf(size).height): string {
   const s = sizeOf(size);
-  return `<iframe src="${escapeAttribute(src)}" title="${escapeAttribute(title)}" width="${s.width}" height="${s.height}" frameborder="0" allow="${FRAME_ALLOW}" loading="lazy" allowfullscreen></iframe>`;
+  return `<iframe src="${escapeAttribute(src)}" title="${escapeAttribute(title)}" width="${s.width}" height="${height}" frameborder="0" allow="${FRAME_ALLOW}" loading="lazy" allowfullscreen></iframe>`;
 }
 
 /**
  * The embed address of a demo in a state with every parameter written, defaults included (a default left out would
- * change the embed if that default ever changed), then what linkFor adds (the page's look).
+ * change the embed if that default ever changed), what the reader may change (controls=, left out for all), then
+ * what linkFor adds (the page's look).
  */
-export function embedLink(demo: AnyDemo, params: Readonly<AnyParams>, base: string): string {
+export function embedLink(demo: AnyDemo, params: Readonly<AnyParams>, base: string, allowed: Allowed = null): string {
   const url = new URL(linkFor(demo, params, 'embed', base));
   const search = new URLSearchParams({ demo: demo.id });
   for (const spec of demo.params) search.set(spec.name, serialize(spec, params[spec.name] ?? spec.default));
+  const controls = controlsValue(demo.params, allowed);
+  if (controls !== null) search.set('controls', controls);
   for (const [k, v] of url.searchParams) if (!search.has(k)) search.set(k, v);
   url.search = queryString(search);
   return url.href;
@@ -88,10 +92,19 @@ addEventListener('message', function (event) {
 ${CLOSE_SCRIPT}`;
 }
 
+/**
+ * The frame's height for a size and what the reader may change: the size's own, or for a compact embed (a
+ * restriction) in a frame 720 px wide or more, the compact layout's (embed-controls.ts); the small frame keeps its
+ * height, where the compact layout is one column.
+ */
+export function frameHeight(demo: AnyDemo, size: EmbedSize, allowed: Allowed): string {
+  return allowed === null || size === 'small' ? sizeOf(size).height : String(compactHeight(demo.params, allowed));
+}
+
 /** The code for a demo in a state, at a size: the iframe, and with an automatic height the script after it. */
-export function embedSnippet(demo: AnyDemo, params: Readonly<AnyParams>, size: EmbedSize, base: string, height: EmbedHeight = 'fixed'): string {
-  const src = embedLink(demo, params, base);
-  const frame = frameSnippet(src, `${demo.title} (interactive demo)`, size);
+export function embedSnippet(demo: AnyDemo, params: Readonly<AnyParams>, size: EmbedSize, base: string, height: EmbedHeight = 'fixed', allowed: Allowed = null): string {
+  const src = embedLink(demo, params, base, allowed);
+  const frame = frameSnippet(src, `${demo.title} (interactive demo)`, size, frameHeight(demo, size, allowed));
   return height === 'auto' ? `${frame}\n${autoHeightScript(new URL(src).origin)}` : frame;
 }
 
@@ -105,6 +118,46 @@ function choiceGroup<V extends string>(name: string, legend: string, choices: re
     return h('label', { class: 'radio' }, input, h('span', {}, c.label));
   });
   return h('fieldset', { class: 'control' }, h('legend', { class: 'control-label' }, legend), h('div', { class: 'radio-group' }, ...radios));
+}
+
+type ControlsMode = 'all' | 'none' | 'some';
+const CONTROLS_MODES: readonly { value: ControlsMode; label: string }[] = [
+  { value: 'all', label: 'All: the whole demo' },
+  { value: 'none', label: 'None: the view and the readouts (a figure for a lecture)' },
+  { value: 'some', label: 'Only these:' },
+];
+
+/**
+ * The choice of what the reader may change (controls=): All, None, or the parameters ticked, by their labels;
+ * ticking one chooses "Only these". A sentence under it says what the reader can change; `choose` hears each choice.
+ */
+function controlsChoice(demo: AnyDemo, name: string, choose: (allowed: Allowed) => void): HTMLElement {
+  let mode: ControlsMode = 'all';
+  const picked = new Set<string>();
+  const says = h('p', { class: 'embed-controls-says', 'aria-live': 'polite' }, readerCanChange(demo.params, null));
+  const allowed = (): Allowed => (mode === 'all' ? null : mode === 'none' ? new Set() : new Set(picked));
+  const modes = choiceGroup(`${name}-mode`, 'What the reader can change', CONTROLS_MODES, mode, (v) => {
+    mode = v;
+    update();
+  });
+  const some = modes.querySelector<HTMLInputElement>('input[value="some"]')!;
+  const boxes = demo.params.map((spec) => {
+    const box = h('input', { type: 'checkbox', value: spec.name });
+    box.addEventListener('change', () => {
+      if (box.checked) picked.add(spec.name);
+      else picked.delete(spec.name);
+      mode = 'some';
+      some.checked = true;
+      update();
+    });
+    return h('label', { class: 'toggle' }, box, h('span', {}, spec.label));
+  });
+  function update(): void {
+    says.textContent = readerCanChange(demo.params, allowed());
+    choose(allowed());
+  }
+  modes.append(h('div', { class: 'embed-controls-list', role: 'group', 'aria-label': 'The controls shown' }, ...boxes), says);
+  return modes;
 }
 
 /** What the dialog says under the code: the attributes, how to keep a fixed width on a phone, the script. */
@@ -145,6 +198,7 @@ export function openEmbedDialog(demo: AnyDemo, params: Readonly<AnyParams>, open
   const id = uid(`embed-${demo.id}`);
   let size: EmbedSize = 'medium';
   let height: EmbedHeight = 'fixed';
+  let allowed: Allowed = null;
   const code = h('textarea', { id: `${id}-code`, class: 'embed-code', readonly: true, rows: 3, spellcheck: 'false' });
   const status = h('span', { class: 'copy-status', role: 'status' });
   const preview = h('div', { class: 'embed-preview' });
@@ -157,6 +211,11 @@ export function openEmbedDialog(demo: AnyDemo, params: Readonly<AnyParams>, open
     height = v;
     showCode();
   });
+  const controls = controlsChoice(demo, id, (v) => {
+    allowed = v;
+    showCode();
+    showPreview();
+  });
   const copy = h('button', { type: 'button', class: 'action' }, 'Copy code');
   const close = h('button', { type: 'button', class: 'action' }, 'Close');
   const dialog = h(
@@ -166,6 +225,7 @@ export function openEmbedDialog(demo: AnyDemo, params: Readonly<AnyParams>, open
     h('p', {}, 'Paste this code into a course page (an LMS, a wiki, slides). The frame opens the demo in the state it is in now, every parameter written in its address.'),
     sizes,
     heights,
+    controls,
     h('label', { for: code.id, class: 'control-label' }, 'Code'),
     code,
     h('div', { class: 'demo-actions' }, copy, close, status),
@@ -175,16 +235,16 @@ export function openEmbedDialog(demo: AnyDemo, params: Readonly<AnyParams>, open
   );
 
   function showCode(): void {
-    code.value = embedSnippet(demo, params, size, location.href, height);
+    code.value = embedSnippet(demo, params, size, location.href, height, allowed);
     if (dialog.isConnected) fitRows(code);
   }
   function showPreview(): void {
     const s = sizeOf(size);
     const frame = h('iframe', {
-      src: embedLink(demo, params, location.href),
+      src: embedLink(demo, params, location.href, allowed),
       title: `${demo.title} (preview of the embedded demo)`,
       width: s.width,
-      height: s.height,
+      height: frameHeight(demo, size, allowed),
       loading: 'lazy',
       allow: FRAME_ALLOW,
       allowfullscreen: true,

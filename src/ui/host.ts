@@ -29,6 +29,13 @@ export interface MountOptions {
   mode: 'article' | 'embed';
   /** The query string to read the initial state from. */
   search: URLSearchParams;
+  /** The parameters the reader may change (an embed's controls=, src/ui/embed-controls.ts); absent: all of them. */
+  controls?: ReadonlySet<string>;
+}
+
+/** The part of a reader's change they may make: the host page alone sets the others. */
+function readerPart(patch: Partial<AnyParams>, allowed?: ReadonlySet<string>): Partial<AnyParams> {
+  return allowed ? Object.fromEntries(Object.entries(patch).filter(([name]) => allowed.has(name))) : patch;
 }
 
 /**
@@ -63,7 +70,7 @@ export async function mountDemo(container: HTMLElement, demo: AnyDemo, options: 
   /** A change by the reader (a control, a preset, reset, the panel) stops any animation first. */
   const byReader = (patch: Partial<AnyParams>): void => {
     playback.stop();
-    store.set(patch, 'reader');
+    store.set(readerPart(patch, options.controls), 'reader');
   };
   const controls = buildControls(demo.params, stem, { change: (name, value) => byReader({ [name]: value }), togglePlay: playback.toggle });
   const readouts = buildReadouts();
@@ -79,7 +86,7 @@ export async function mountDemo(container: HTMLElement, demo: AnyDemo, options: 
     makePanel?.({
       set: (patch) => {
         playback.stop();
-        const r = api.set(patch, 'reader');
+        const r = api.set(readerPart(patch, options.controls), 'reader');
         if (!r.ok) notices.show(Object.entries(r.errors).map(([k, why]) => `${k} ${why}`).join('; '), 'warn', 'panel');
       },
       local,

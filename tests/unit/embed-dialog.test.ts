@@ -41,6 +41,23 @@ describe('the embed code', () => {
       expect(auto.endsWith('</script>')).toBe(true);
     }
   });
+
+  it('writes what the reader may change (controls=) and the height its compact layout needs', async () => {
+    const demo = (await loadAllDemos()).find((d) => d.id === 'rotate-vector')!;
+    const state = defaults(demo.params);
+    const none = embedSnippet(demo, state, 'medium', BASE, 'fixed', new Set());
+    expect(new URL(/src="([^"]+)"/.exec(none)![1]!.replace(/&amp;/g, '&')).searchParams.get('controls')).toBe('none');
+    expect(none).toContain('width="720" height="560"');
+    const two = new URL(embedLink(demo, state, BASE, new Set(['axis', 'angle'])));
+    // In the schema's order, after every parameter.
+    expect([...two.searchParams.keys()]).toEqual(['demo', ...demo.params.map((s) => s.name), 'controls']);
+    expect(two.searchParams.get('controls')).toBe('axis,angle');
+    expect(embedSnippet(demo, state, 'medium', BASE, 'fixed', new Set(['axis', 'angle']))).toContain('width="720" height="760"');
+    expect(embedSnippet(demo, state, 'full', BASE, 'fixed', new Set(['axis', 'angle']))).toContain('width="100%" height="760"');
+    // All is the default: left out, and the size's own height.
+    expect(embedLink(demo, state, BASE, null)).toBe(embedLink(demo, state, BASE));
+    expect(embedSnippet(demo, state, 'medium', BASE, 'fixed', null)).toContain('height="760"');
+  });
 });
 
 interface FakeFrame {
