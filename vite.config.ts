@@ -7,27 +7,65 @@ import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { build, defineConfig, type Plugin, type PluginOption, type Rolldown, type UserConfig } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
-import { prerender } from './scripts/prerender.ts';
+import { prerender, type PrerenderApi } from './scripts/prerender.ts';
 
 const src = resolve(import.meta.dirname, 'src');
 
+/** The element of the single file that carries the instructors' page (src/pages/single.ts shows it). */
+const INSTRUCTORS_TEMPLATE = 'page-instructors';
+
 /**
- * In the single file, the article's script is the one that also serves as the embed page, and the
- * math font is inside the stylesheet, so there is nothing to preload.
+ * The instructors' page as the folder build writes it (prerendered: the guide, the questions' list, the outputs
+ * tables), made a part of the single file: its header, main and footer in an inert <template> at the end of the
+ * article's body, which the browser parses but neither renders nor lays out, so the article's text comes no later.
+ * Its title rides on the template. Its addresses become the single file's: the article is this same file (`?`), and
+ * the example course page, a file of the folder build, is named rather than linked.
  */
-function singleEntry(): Plugin {
+async function instructorsTemplate(render: PrerenderApi['render']): Promise<string> {
+  const page = await render(readFileSync(resolve(src, 'instructors.html'), 'utf8'));
+  const body = /<body>([^]*)<\/body>/.exec(page)?.[1];
+  const title = /<title>([^<]*)<\/title>/.exec(page)?.[1];
+  if (!body || !title) throw new Error('src/instructors.html has no body or no title');
+  const inner = body
+    .replace(/href="\.\/"/g, 'href="?"')
+    .replace(/<a href="\.\/examples\/course-page\.html">([^<]*)<\/a>/g, '$1 (<code>examples/course-page.html</code> in the folder build)');
+  if (/(href|src)="\.\//.test(inner)) throw new Error('the instructors\' page links to a file the single file does not have');
+  return `<template id="${INSTRUCTORS_TEMPLATE}" data-title="${title}">${inner}</template>`;
+}
+
+/**
+ * The article is painted while the browser still reads the file, long before the file's script can put the
+ * instructors' page in its place (measured: the article's heading on screen for 0.35 s): asked for that page
+ * (?page=instructors, as src/pages/single.ts reads it), the article is not shown at all: a classic script, which runs
+ * as the head is read, marks the page, until single.ts has put the instructors' page in the body and unmarks it.
+ */
+const HIDE_ARTICLE = `<style>.page-instructors body > * { display: none; }</style>
+    <script>if (new URLSearchParams(location.search).get('page') === 'instructors') document.documentElement.classList.add('page-instructors');</script>`;
+
+/**
+ * In the single file, the article's script is the one that also serves as the embed page and the instructors' page
+ * (carried in the file: instructorsTemplate), and the math font is inside the stylesheet, so there is nothing to preload.
+ */
+function singleEntry(render: PrerenderApi['render']): Plugin {
   return {
     name: 'quaternion-explainer:single-entry',
     transformIndexHtml: {
       order: 'pre',
-      handler: (html) =>
-        html
+      handler: async (html) => {
+        const instructors = await instructorsTemplate(render);
+        return html
           .replace('./pages/article.ts', './pages/single.ts')
           .replace(/\s*<link rel="preload"[^>]*as="font"[^>]*>/, '')
-          // The list of demos is this same file with ?demo= (there is no embed.html beside it).
+          .replace('</head>', `  ${HIDE_ARTICLE}\n  </head>`)
+          // The list of demos is this same file with ?demo= (there is no embed.html beside it), the instructors' page
+          // this file with ?page=instructors.
           .replace('<a href="./embed.html">', '<a href="?demo=">')
+          .replace('<a href="./instructors.html">', '<a href="?page=instructors">')
           // The single file carries its notices in a comment at its end, not in a file beside it.
-          .replace(/<a href="\.\/licenses\.txt" data-licences>licenses\.txt<\/a>/, 'a comment at the end of this file (view its source)'),
+          .replace(/<a href="\.\/licenses\.txt" data-licences>licenses\.txt<\/a>/, 'a comment at the end of this file (view its source)')
+          // By a function: a "$" in the page would mean something to replace() in a replacement string.
+          .replace(/<\/body>/, () => `${instructors}\n  </body>`);
+      },
     },
   };
 }
@@ -76,9 +114,9 @@ function licences(): Plugin {
  * reasons (`useRecommendedBuildConfig: false`), and the build fails if a file would still have to sit
  * beside the single file, which could not then be opened from disk alone.
  */
-function singleFile(): PluginOption[] {
+function singleFile(render: PrerenderApi['render']): PluginOption[] {
   return [
-    singleEntry(),
+    singleEntry(render),
     viteSingleFile({ useRecommendedBuildConfig: false, outputFileName: SINGLE_FILE }),
     {
       name: 'quaternion-explainer:single-file-only',
@@ -313,13 +351,14 @@ export default defineConfig(({ mode }) => {
   const single = mode === 'single';
   // QE_OUT_DIR lets several builds run side by side (each with its own E2E_DIST for the tests).
   const outDir = resolve(import.meta.dirname, process.env.QE_OUT_DIR ?? (single ? 'dist-single' : 'dist'));
+  const pages = prerender(src);
   return {
     root: src,
     base: './',
     publicDir: single ? false : resolve(import.meta.dirname, 'public'),
     // A multi-page site: a missing file is a 404, never index.html (the single-page fallback).
     appType: 'mpa',
-    plugins: [prerender(src), previewHeaders(mode === 'csp'), ...(single ? singleFile() : [licences(), sandboxedEmbed()])],
+    plugins: [pages, previewHeaders(mode === 'csp'), ...(single ? singleFile(pages.api.render) : [licences(), sandboxedEmbed()])],
     build: {
       outDir,
       emptyOutDir: true,

@@ -314,22 +314,27 @@ export function typesetTex(html: string): string {
   return replaceTex(html, typesetOne);
 }
 
-export function prerender(srcRoot: string): Plugin {
+/** What the prerender plugin offers other plugins: a page of src/ prerendered as the build writes it. */
+export interface PrerenderApi {
+  readonly render: (html: string) => Promise<string>;
+}
+
+export function prerender(srcRoot: string): Plugin<PrerenderApi> & { api: PrerenderApi } {
   let watched: string[] = [];
   let questions: Promise<readonly QuestionDef[]> | null = null;
   let demos: Promise<DemoModels> | null = null;
+  async function render(html: string): Promise<string> {
+    const { html: expanded, files } = expandIncludes(html, srcRoot);
+    watched = files;
+    questions ??= loadQuestions(srcRoot);
+    const withOutputs = expanded.includes(OUTPUTS_MARK) ? addOutputsCatalogue(expanded, await (demos ??= loadDemos(srcRoot))) : expanded;
+    return typesetTex(addContents(addQuestionBlocks(withOutputs, await questions)));
+  }
   return {
     name: 'quaternion-explainer:prerender',
-    transformIndexHtml: {
-      order: 'pre',
-      async handler(html) {
-        const { html: expanded, files } = expandIncludes(html, srcRoot);
-        watched = files;
-        questions ??= loadQuestions(srcRoot);
-        const withOutputs = expanded.includes(OUTPUTS_MARK) ? addOutputsCatalogue(expanded, await (demos ??= loadDemos(srcRoot))) : expanded;
-        return typesetTex(addContents(addQuestionBlocks(withOutputs, await questions)));
-      },
-    },
+    // The single file carries the instructors' page inside the article's (vite.config.ts): it renders it here.
+    api: { render },
+    transformIndexHtml: { order: 'pre', handler: render },
     configureServer(server) {
       server.watcher.add(join(srcRoot, 'article'));
       server.watcher.on('change', (file) => {

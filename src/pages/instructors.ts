@@ -7,7 +7,7 @@ import { loadAllDemos } from '../demos/registry.ts';
 import { defaults, formatNumber, serialize, type ParamSpec } from '../params/schema.ts';
 import { h } from '../dom/dom.ts';
 import { embedSnippet } from '../ui/embed-dialog.ts';
-import { linkFor } from '../ui/links.ts';
+import { embedCodeAddress, linkFor } from '../ui/links.ts';
 
 function rangeText(spec: ParamSpec): string {
   switch (spec.kind) {
@@ -66,7 +66,8 @@ function paramTable(demo: AnyDemo): HTMLElement {
 function card(demo: AnyDemo): HTMLElement {
   const example = demo.presets?.[0];
   const params = { ...defaults(demo.params), ...(example?.params ?? {}) } as AnyParams;
-  const embedUrl = linkFor(demo, params, 'embed', location.href);
+  // In the single file from disk, the same file by its own name (links.ts: embedCodeAddress), as a pasted code has it.
+  const embedUrl = embedCodeAddress(linkFor(demo, params, 'embed', location.href));
   const articleUrl = linkFor(demo, params, 'article', location.href);
   const snippet = embedSnippet(demo, params, 'medium', location.href);
   return h(

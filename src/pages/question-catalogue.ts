@@ -10,6 +10,7 @@ import { QUESTIONS_BY_SECTION } from '../questions/index.ts';
 import { KIND_WORDS, MISTAKES, SECTIONS, type AnswerSpec, type Match, type QuestionDef, type SectionId } from '../questions/types.ts';
 import { renderInlineText } from '../tex/index.ts';
 import { frameSnippet, type EmbedSize } from '../ui/embed-dialog.ts';
+import { articlePage, embedCodeAddress, embedPage } from '../ui/links.ts';
 import './question-catalogue.css';
 
 /** A part of the article as it numbers and names itself (its h2); tests/unit/questions/catalogue.test.ts holds these to src/article. */
@@ -39,11 +40,11 @@ export const SECTION_PARTS: Readonly<Record<SectionId, readonly ArticlePart[]>> 
 const EXAMPLE_SEED = '1';
 const EXAMPLE_SIZE: EmbedSize = 'medium';
 
-/** The address of the embed page with these search parameters, beside the page the reader is on. */
+/** The address of the embed page with these search parameters, beside the page the reader is on (links.ts says which). */
 export function embedAddress(search: Readonly<Record<string, string>>, base: string): string {
-  const url = new URL('embed.html', base);
+  const url = new URL(embedPage(base));
   url.search = new URLSearchParams(search).toString();
-  return url.href;
+  return embedCodeAddress(url.href);
 }
 
 function matchWords(match: Match): string {
@@ -118,7 +119,7 @@ function sectionGroup(section: SectionId, demos: ReadonlyMap<string, AnyDemo>, b
   const parts = SECTION_PARTS[section];
   const questions = QUESTIONS_BY_SECTION[section];
   const src = embedAddress({ questions: section, seed: EXAMPLE_SEED }, base);
-  const links = parts.flatMap((p, i) => [...(i > 0 ? [' · '] : []), h('a', { href: `./#${p.anchor}` }, p.number)]);
+  const links = parts.flatMap((p, i) => [...(i > 0 ? [' · '] : []), h('a', { href: `${articlePage(base)}#${p.anchor}` }, p.number)]);
   return h(
     'section',
     { class: 'question-part', id: `questions-${section}`, 'aria-labelledby': `questions-${section}-title` },

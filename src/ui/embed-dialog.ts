@@ -8,7 +8,7 @@ import { serialize } from '../params/schema.ts';
 import { queryString } from '../params/url.ts';
 import { h, uid } from '../dom/dom.ts';
 import { compactHeight, controlsValue, readerCanChange, type Allowed } from './embed-controls.ts';
-import { linkFor } from './links.ts';
+import { embedCodeAddress, instructorsLink, linkFor } from './links.ts';
 import './embed-dialog.css';
 
 export const EMBED_SIZES = [
@@ -78,12 +78,13 @@ const LT = String.fromCharCode(60);
 const OPEN_SCRIPT = `${LT}script>`;
 const CLOSE_SCRIPT = `${LT}/script>`;
 
-export function autoHeightScript(origin: string): string {
+/** `origin` null: the frames of a relative code come from the page's own site (the single file uploaded beside it). */
+export function autoHeightScript(origin: string | null): string {
   return `${OPEN_SCRIPT}
-// Each frame from ${origin} takes the height of its content, as it reports it.
+// Each frame from ${origin ?? 'this page’s own site'} takes the height of its content, as it reports it.
 addEventListener('message', function (event) {
   var data = event.data;
-  if (event.origin !== '${origin}' || !data || data.type !== 'quaternion-explainer:resize') return;
+  if (event.origin !== ${origin === null ? 'location.origin' : `'${origin}'`} || !data || data.type !== 'quaternion-explainer:resize') return;
   if (typeof data.height !== 'number' || !(data.height > 0)) return;
   document.querySelectorAll('iframe').forEach(function (frame) {
     if (frame.contentWindow === event.source) frame.height = String(Math.ceil(data.height));
@@ -103,9 +104,11 @@ export function frameHeight(demo: AnyDemo, size: EmbedSize, allowed: Allowed): s
 
 /** The code for a demo in a state, at a size: the iframe, and with an automatic height the script after it. */
 export function embedSnippet(demo: AnyDemo, params: Readonly<AnyParams>, size: EmbedSize, base: string, height: EmbedHeight = 'fixed', allowed: Allowed = null): string {
-  const src = embedLink(demo, params, base, allowed);
+  const address = embedLink(demo, params, base, allowed);
+  // The single file opened from disk writes its own name, not its place on the disk (links.ts: embedCodeAddress).
+  const src = embedCodeAddress(address);
   const frame = frameSnippet(src, `${demo.title} (interactive demo)`, size, frameHeight(demo, size, allowed));
-  return height === 'auto' ? `${frame}\n${autoHeightScript(new URL(src).origin)}` : frame;
+  return height === 'auto' ? `${frame}\n${autoHeightScript(src === address ? new URL(src).origin : null)}` : frame;
 }
 
 /** A fieldset of radio buttons, one per choice; `choose` hears the one chosen. */
@@ -163,9 +166,15 @@ function controlsChoice(demo: AnyDemo, name: string, choose: (allowed: Allowed) 
 /** What the dialog says under the code: the attributes, how to keep a fixed width on a phone, the script. */
 function embedNotes(): HTMLElement {
   const code = (text: string): HTMLElement => h('code', {}, text);
+  // The single file from disk writes a code relative to itself (embedCodeAddress): say where the file must go.
+  const relative = embedCodeAddress(location.href) !== location.href;
+  const file = location.pathname.slice(location.pathname.lastIndexOf('/') + 1);
   return h(
     'ul',
     { class: 'embed-notes' },
+    relative
+      ? h('li', {}, 'The code names this file, ', code(file), ', not its place on your disk: upload ', code(file), ' beside your page, or put its web address in front (', code(`https://…/${file}?demo=…`), ').')
+      : null,
     h(
       'li',
       {},
@@ -184,6 +193,7 @@ function embedNotes(): HTMLElement {
       '.',
     ),
     h('li', {}, code(`allow="${FRAME_ALLOW}"`), ' lets the demo’s Copy link write to the clipboard; ', code('allowfullscreen'), ' lets it go full screen.'),
+    h('li', {}, 'To drive the demo from your page’s script (the API), and for every demo’s parameters and outputs, see ', h('a', { href: instructorsLink(location.href) }, 'the page for instructors'), '.'),
   );
 }
 

@@ -24,6 +24,40 @@ function pageFile(page: Page, base: string): string {
   return new URL(page === 'embed' ? 'embed.html' : './', url).href;
 }
 
+/** The article beside `base`, without query: the folder build's ./, or the single file itself. */
+export function articlePage(base: string): string {
+  return pageFile('article', base);
+}
+
+/** The embed page beside `base`, without query: embed.html in a folder build, the single file itself in the single file. */
+export function embedPage(base: string): string {
+  return pageFile('embed', base);
+}
+
+/** The instructors' page: instructors.html beside `base` in a folder build, the same file with ?page=instructors in the single file. */
+export function instructorsLink(base: string): string {
+  return SINGLE_FILE ? `${articlePage(base)}?page=instructors` : new URL('instructors.html', base).href;
+}
+
+/**
+ * An address of the single file on disk as the file's own name and what follows it (`quaternions.html?demo=…`), for
+ * code that will be pasted into a page uploaded beside the file: the disk path (`file:///tmp/…`) means nothing there.
+ * Any other address (one served over http, a folder build's) is kept as it is.
+ */
+export function relativeOnDisk(address: string): string {
+  const url = new URL(address);
+  if (url.protocol !== 'file:') return address;
+  return `${url.pathname.slice(url.pathname.lastIndexOf('/') + 1)}${url.search}${url.hash}`;
+}
+
+/**
+ * The address an embed code (or a link on the instructors' page) should carry: relative when the single file runs
+ * from disk (relativeOnDisk), as it is everywhere else. A folder build keeps none of this code (SINGLE_FILE is false).
+ */
+export function embedCodeAddress(address: string): string {
+  return SINGLE_FILE ? relativeOnDisk(address) : address;
+}
+
 /** The address that reopens demo `demo` in state `params` (and the page's theme): the article at the demo, or the embed page. */
 export function linkFor(demo: AnyDemo, params: Readonly<AnyParams>, page: Page, base: string): string {
   const search = new URLSearchParams();
