@@ -3,19 +3,7 @@
 // a list of origins in parentOrigin is accepted; the address's ignored values and a wrong parentOrigin are said at
 // the top of a 720 × 560 frame, in ready's notices, and (parentOrigin) in a console warning. One page load.
 import type { Frame, Page } from '@playwright/test';
-import { expect, MESSAGE_LOG_SCRIPT, subfolderBase, test } from './fixtures/index.ts';
-
-const PREFIX = 'quaternion-explainer:';
-
-interface Received {
-  frame: string;
-  type: string;
-  id?: unknown;
-  params?: Record<string, unknown>;
-  errors?: Record<string, string>;
-  message?: string;
-  notices?: string[];
-}
+import { expect, MESSAGE_LOG_SCRIPT, PREFIX, received, subfolderBase, test } from './fixtures/index.ts';
 
 /** The frames of the course page: their address (after the site's embed.html) and what each shows. */
 const FRAMES = {
@@ -37,8 +25,6 @@ async function openCoursePage(page: Page, site: string, hostBase: string): Promi
   await page.goto(`${hostBase}licenses.txt`);
   await page.setContent(`<!doctype html><html lang="en"><title>Course</title><script>${MESSAGE_LOG_SCRIPT}</script><body>${frames}</body></html>`, { waitUntil: 'commit' });
 }
-
-const received = (page: Page): Promise<Received[]> => page.evaluate(() => (window as unknown as { __messages: Received[] }).__messages.filter((m) => m.type?.startsWith('quaternion-explainer:')));
 
 /** The top of a frame's first screen holds its notices: each is visible without scrolling the frame. */
 async function noticesOnFirstScreen(frame: Frame): Promise<string[]> {

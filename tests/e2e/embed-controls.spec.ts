@@ -5,17 +5,7 @@
 // Reset values changing only what the reader may change, the host still setting v); and a bad value said at the
 // top of the frame and in ready's notices, every control kept.
 import type { Frame, Page } from '@playwright/test';
-import { decodePng, expect, MESSAGE_LOG_SCRIPT, subfolderBase, test } from './fixtures/index.ts';
-
-const PREFIX = 'quaternion-explainer:';
-
-interface Received {
-  frame: string;
-  type: string;
-  id?: unknown;
-  params?: Record<string, unknown>;
-  notices?: string[];
-}
+import { decodePng, expect, MESSAGE_LOG_SCRIPT, PREFIX, received, subfolderBase, test } from './fixtures/index.ts';
 
 const FRAMES = [
   { id: 'none', controls: 'none', height: 560 },
@@ -31,8 +21,6 @@ async function openCoursePage(page: Page, site: string, hostBase: string): Promi
   await page.goto(`${hostBase}licenses.txt`);
   await page.setContent(`<!doctype html><html lang="en"><title>Course</title><script>${MESSAGE_LOG_SCRIPT}</script><body>${frames}</body></html>`, { waitUntil: 'commit' });
 }
-
-const received = (page: Page): Promise<Received[]> => page.evaluate(() => (window as unknown as { __messages: Received[] }).__messages.filter((m) => m.type?.startsWith('quaternion-explainer:')));
 
 /** The frame's content height (its document's), which must fit the frame: nothing to scroll to. */
 const contentHeight = (frame: Frame): Promise<number> => frame.evaluate(() => document.documentElement.scrollHeight);
