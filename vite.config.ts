@@ -313,6 +313,34 @@ const DEMO_GROUPS = [
 ];
 
 /**
+ * The groups above take modules without their dependencies (includeDependenciesRecursively: false), so a chunk can
+ * need a module of a chunk that needs it back. Rolldown's strictExecutionOrder would make that safe by wrapping every
+ * module in a function run at its first import, which cost 6.1 KB gzipped across the article's chunks (measured: the
+ * article scrolled through, 283.6 → 277.5 KB with every demo and question). Without it a chunk's modules run when the chunk is evaluated, after
+ * the chunks it imports, which is the order the source asks for as long as no two chunks import each other, directly
+ * or round a loop (none of the grouped modules does anything but define when it runs, and their CSS loads with their
+ * chunk either way). This stops the build if they ever do.
+ */
+function acyclicChunks(): Plugin {
+  return {
+    name: 'quaternion-explainer:acyclic-chunks',
+    apply: 'build',
+    generateBundle(_options, bundle) {
+      const state = new Map<string, 'open' | 'done'>();
+      const visit = (file: string, path: readonly string[]): void => {
+        if (state.get(file) === 'done') return;
+        if (state.get(file) === 'open') this.error(`chunks import each other, which needs strictExecutionOrder: ${[...path.slice(path.indexOf(file)), file].join(' → ')}`);
+        state.set(file, 'open');
+        const chunk = bundle[file];
+        for (const next of chunk?.type === 'chunk' ? chunk.imports : []) visit(next, [...path, file]);
+        state.set(file, 'done');
+      };
+      for (const file of Object.keys(bundle)) visit(file, []);
+    },
+  };
+}
+
+/**
  * One classic script (IIFE, every import() inlined) and its one stylesheet, the math font inside, all to be fetched
  * without CORS: the sandboxed embed (`--mode sandboxed`, which writes dist-sandboxed/ to look at) and the embed
  * bootstrap. The folder build makes both in memory (sandboxedEmbed above).
@@ -358,7 +386,7 @@ export default defineConfig(({ mode }) => {
     publicDir: single ? false : resolve(import.meta.dirname, 'public'),
     // A multi-page site: a missing file is a 404, never index.html (the single-page fallback).
     appType: 'mpa',
-    plugins: [pages, previewHeaders(mode === 'csp'), ...(single ? singleFile(pages.api.render) : [licences(), sandboxedEmbed()])],
+    plugins: [pages, previewHeaders(mode === 'csp'), ...(single ? singleFile(pages.api.render) : [licences(), sandboxedEmbed(), acyclicChunks()])],
     build: {
       outDir,
       emptyOutDir: true,
@@ -371,7 +399,7 @@ export default defineConfig(({ mode }) => {
         input: Object.fromEntries(
           (single ? ['index'] : ['index', 'embed', 'instructors']).map((page) => [page, resolve(src, `${page}.html`)]),
         ),
-        output: single ? { codeSplitting: false } : { codeSplitting: { groups: DEMO_GROUPS }, strictExecutionOrder: true },
+        output: single ? { codeSplitting: false } : { codeSplitting: { groups: DEMO_GROUPS } },
       },
     },
     server: { host: '127.0.0.1' },
