@@ -1,9 +1,9 @@
 // The 3D view of ijk-table: the i, j, k axes; the left factor (purple, "left") and the right factor
 // (teal, "right") as arrows; their product (orange) with its equation; the right-hand curl from the
 // left factor to the right one about the product; and the cycle i → j → k → i through the axis tips.
-import { Color, ConeGeometry, Mesh, MeshBasicMaterial, Quaternion, Sprite, Vector3 } from 'three';
+import { Color, Mesh, MeshBasicMaterial, Quaternion, Sprite, Vector3 } from 'three';
 import type { Vec3 } from '../../math/index.ts';
-import { AngleArc, Arrow, marker, setLabelAnchor, textLabel, type Track } from '../../stage/primitives/index.ts';
+import { AngleArc, Arrow, coneGeometry, marker, setLabelAnchor, textLabel, type Track } from '../../stage/primitives/index.ts';
 import { standardScene } from '../../stage/scene.ts';
 import type { DemoView } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
@@ -19,7 +19,7 @@ function basis(n: number, length = 1): Vec3 {
 
 /** A small cone pointing along `dir` with its tip at `at`. */
 function head(track: Track, color: string, size = 0.07): Mesh {
-  const g = track(new ConeGeometry(size * 0.55, size * 1.6, 20));
+  const g = coneGeometry(track, size * 0.55, size * 1.6, 20);
   g.translate(0, -size * 0.8, 0);
   return new Mesh(g, track(new MeshBasicMaterial({ color: new Color(color) })));
 }

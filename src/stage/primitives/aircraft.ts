@@ -8,13 +8,13 @@
 import {
   BoxGeometry,
   Color,
-  ConeGeometry,
   Group,
   Mesh,
   MeshBasicMaterial,
   MeshLambertMaterial,
   SphereGeometry,
 } from 'three';
+import { coneGeometry } from './rod.ts';
 import type { Track } from './track.ts';
 
 export interface AircraftColours {
@@ -61,10 +61,10 @@ export class Aircraft extends Group {
     // Fuselage from the tail (x = −0.62) to the base of the nose cone (x = 0.62).
     this.add(box(1.24, 0.17, 0.17, 0, 0, 0, body));
     // Nose cone: base at x = 0.62, tip at x = 0.96, just behind the marker's centre.
-    const coneGeometry = track(new ConeGeometry(0.085 * s, 0.34 * s, 4, 1));
-    coneGeometry.rotateY(Math.PI / 4);
-    coneGeometry.rotateZ(-Math.PI / 2);
-    const cone = new Mesh(coneGeometry, body);
+    const noseGeometry = coneGeometry(track, 0.085 * s, 0.34 * s, 4);
+    noseGeometry.rotateY(Math.PI / 4);
+    noseGeometry.rotateZ(-Math.PI / 2);
+    const cone = new Mesh(noseGeometry, body);
     cone.position.set(0.79 * s, 0, 0);
     this.add(cone);
     // Canopy: on top, towards the front.

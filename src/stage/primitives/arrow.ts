@@ -2,11 +2,11 @@
 // its tip (anchored to the tip, so that the label layout keeps it off the head). The tip is marked for the label
 // placement, so that no other label covers it.
 import { PROJECTOR_ARROW, projectorOn } from '../projector.ts';
-import { ConeGeometry, Group, Mesh } from 'three';
+import { Group, Mesh } from 'three';
 import type { MeshBasicMaterial, Sprite } from 'three';
 import type { Vec3 } from '../../math/index.ts';
 import { setLabelAnchor, setTipPoint } from './label-layout.ts';
-import { flatMaterial, placeAlong, unitShaft } from './rod.ts';
+import { coneGeometry, flatMaterial, placeAlong, unitShaft } from './rod.ts';
 import { textLabel } from './text-label.ts';
 import type { Track } from './track.ts';
 
@@ -35,7 +35,7 @@ export class Arrow extends Group {
     const headRadius = options.headRadius !== undefined ? options.headRadius * thick : radius * 2.8;
     this.material = flatMaterial(track, color, options.opacity);
     const shaftGeometry = unitShaft(track, radius);
-    const headGeometry = track(new ConeGeometry(headRadius, this.headLength, 24, 1));
+    const headGeometry = coneGeometry(track, headRadius, this.headLength, 24);
     headGeometry.translate(0, -this.headLength / 2, 0);
     this.shaft = new Mesh(shaftGeometry, this.material);
     this.head = new Mesh(headGeometry, this.material);

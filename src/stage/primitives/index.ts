@@ -10,7 +10,7 @@ export { circle } from './circle.ts';
 export { keepReadable, MIN_LABEL_CSS_PX, setLabelAnchor } from './label-layout.ts';
 export { marker } from './marker.ts';
 export { Polyline, type PolylineOptions } from './polyline.ts';
-export { Rod, type RodOptions } from './rod.ts';
+export { coneGeometry, Rod, type RodOptions } from './rod.ts';
 export { RotationAxis, type RotationAxisOptions } from './rotation-axis.ts';
 export { RotationPlaneDisc } from './rotation-plane-disc.ts';
 export { textLabel } from './text-label.ts';

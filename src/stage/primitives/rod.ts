@@ -23,6 +23,14 @@ export function unitShaft(track: Track, radius: number): CylinderGeometry {
   return geometry;
 }
 
+/**
+ * A cone along +y, centred on the origin, its point up: three.js's ConeGeometry is exactly this cylinder with a top of
+ * radius 0, and the class alone would add 0.1 KB gzipped to every view's code.
+ */
+export function coneGeometry(track: Track, radius: number, height: number, segments: number): CylinderGeometry {
+  return track(new CylinderGeometry(0, radius, height, segments, 1));
+}
+
 /** Puts `object` at `from` with its +y turned towards `to`, and returns the distance (0, and the object hidden,
  * when the two points coincide). */
 export function placeAlong(object: Object3D, from: Vec3, to: Vec3): number {
