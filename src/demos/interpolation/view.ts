@@ -3,7 +3,7 @@
 // dots fast), a marker of its own shape for each method at the current t, the long way round
 // (dashed) when B's quaternion had to be negated and that way is longer, and the aircraft turned
 // by the chosen method.
-import { BoxGeometry, BufferGeometry, Color, InstancedMesh, Matrix4, Mesh, MeshBasicMaterial, OctahedronGeometry, SphereGeometry } from 'three';
+import { BoxGeometry, BufferGeometry, Color, InstancedMesh, Matrix4, Mesh, MeshBasicMaterial, SphereGeometry } from 'three';
 import { toQuaternion } from '../../stage/adapter.ts';
 import { currentScheme } from '../../stage/palette.ts';
 import { Aircraft, aircraftColours } from '../../stage/primitives/aircraft.ts';
@@ -34,7 +34,9 @@ export function createView({ track }: ViewTools): DemoView<InterpolationParams, 
   const markerGeometry: Record<Method, BufferGeometry> = {
     slerp: track(new SphereGeometry(0.065, 20, 12)),
     nlerp: track(new BoxGeometry(0.1, 0.1, 0.1)),
-    euler: track(new OctahedronGeometry(0.085)),
+    // An octahedron: a sphere of 4 × 2 segments has its six vertices on the axes, as three.js's OctahedronGeometry
+    // does, and spares the views' code that class (1 KB gzipped).
+    euler: track(new SphereGeometry(0.085, 4, 2)),
   };
   const labelText: Record<Method, string> = { slerp: 'slerp', nlerp: 'nlerp', euler: 'Euler' };
   // Anchors put the labels to the right of, to the left of and above their markers.
