@@ -3,8 +3,9 @@
 // the chosen entry as the arrow R i, R j or R k, and, if asked, the F under the misprinted matrix.
 import {
   BoxGeometry,
+  BufferAttribute,
+  BufferGeometry,
   Color,
-  EdgesGeometry,
   Group,
   LineBasicMaterial,
   LineSegments,
@@ -32,6 +33,23 @@ const F_BOXES: readonly { centre: Vec3; size: Vec3 }[] = [
 /** The marked tip of the F: just past the end of its top bar. */
 export const F_TIP: Vec3 = [0, 0.86, 0.92];
 
+/**
+ * The twelve edges of a box, by its corners (bit i of a corner's number set: the high side in coordinate i), in the
+ * order and direction three.js's EdgesGeometry gives them on a BoxGeometry, so that the lines are drawn as they were.
+ */
+const BOX_EDGES = [2, 6, 7, 3, 4, 0, 1, 5, 6, 4, 7, 6, 4, 5, 5, 7, 3, 1, 2, 3, 1, 0, 0, 2];
+
+/**
+ * The edges of a box, as pairs of ends: what EdgesGeometry finds on a BoxGeometry, without the 0.6 KB (gzipped) that
+ * class adds to the views' code. Each end is rounded as the box's own corner is (half the size to single precision,
+ * then moved by the centre), so that the edges lie exactly on the faces' borders and meet the depth test as before.
+ */
+function boxEdges(track: Track, centre: Vec3, size: Vec3): BufferGeometry {
+  const corner = (bits: number): number[] => centre.map((c, i) => c + (bits & (1 << i) ? 1 : -1) * Math.fround(size[i]! / 2));
+  const ends = new Float32Array(BOX_EDGES.flatMap(corner));
+  return track(new BufferGeometry().setAttribute('position', new BufferAttribute(ends, 3)));
+}
+
 function letterF(track: Track, material: Material, edgeColor: string, edgeOpacity = 1): Group {
   const group = new Group();
   const edgeMaterial = track(new LineBasicMaterial({ color: new Color(edgeColor), transparent: edgeOpacity < 1, opacity: edgeOpacity }));
@@ -39,7 +57,7 @@ function letterF(track: Track, material: Material, edgeColor: string, edgeOpacit
     const geometry = track(new BoxGeometry(b.size[0], b.size[1], b.size[2]));
     geometry.translate(b.centre[0], b.centre[1], b.centre[2]);
     group.add(new Mesh(geometry, material));
-    group.add(new LineSegments(track(new EdgesGeometry(geometry)), edgeMaterial));
+    group.add(new LineSegments(boxEdges(track, b.centre, b.size), edgeMaterial));
   }
   group.matrixAutoUpdate = false;
   return group;
