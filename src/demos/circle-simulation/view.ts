@@ -8,10 +8,23 @@
 // The frame is the paper's: y up on the screen, z toward the viewer of the front view.
 // The panes are fixed when the view is built, so the main pane keeps both cameras and its `camera`
 // is a getter that returns the one the `view` parameter asks for (the stage reads it every frame).
-import { CircleGeometry, Color, GridHelper, Mesh, MeshBasicMaterial, type Object3D, OrthographicCamera, Quaternion, Vector3 } from 'three';
+import {
+  BufferAttribute,
+  BufferGeometry,
+  Color,
+  LineBasicMaterial,
+  LineSegments,
+  Mesh,
+  MeshBasicMaterial,
+  type Object3D,
+  OrthographicCamera,
+  Quaternion,
+  RingGeometry,
+  Vector3,
+} from 'three';
 import { rotateVectors, type Vec3 } from '../../math/index.ts';
 import { toVector3 } from '../../stage/adapter.ts';
-import { circle, marker, Polyline, RotationAxis, setLabelAnchor, textLabel, Trail } from '../../stage/primitives/index.ts';
+import { circle, marker, Polyline, RotationAxis, setLabelAnchor, textLabel, Trail, type Track } from '../../stage/primitives/index.ts';
 import { standardScene } from '../../stage/scene.ts';
 import type { DemoView, Pane } from '../../stage/view.ts';
 import type { ViewTools } from '../contract.ts';
@@ -24,6 +37,20 @@ const SEGMENTS = 128;
 const HALF_HEIGHT = 1.68;
 /** The point the 3D camera looks at and orbits about. */
 export const ORBIT_TARGET: Vec3 = [0, -0.22, 0];
+
+/**
+ * The floor grid, 3 wide in 6 squares at y = 0, in one colour, translucent: the lines three.js's GridHelper(3, 6)
+ * draws, without the 0.3 KB (gzipped) that class adds to the views' code.
+ */
+function floorGrid(track: Track, colour: string): LineSegments {
+  const ends: number[] = [];
+  for (let i = 0; i <= 6; i++) {
+    const k = -1.5 + i * 0.5;
+    ends.push(-1.5, 0, k, 1.5, 0, k, k, 0, -1.5, k, 0, 1.5);
+  }
+  const geometry = track(new BufferGeometry().setAttribute('position', new BufferAttribute(new Float32Array(ends), 3)));
+  return new LineSegments(geometry, track(new LineBasicMaterial({ color: new Color(colour), transparent: true, opacity: 0.45 })));
+}
 
 function onLayer(object: Object3D, layer: number): void {
   object.traverse((o) => o.layers.set(layer));
@@ -87,15 +114,13 @@ export function createView({ track }: ViewTools): DemoView<CircleSimulationParam
   scene.add(original, orbit, turned, axis, trail, start, point, pointLabel);
 
   // ---- depth cues (the 3D camera alone sees this layer)
-  const grid = new GridHelper(3, 6, new Color(palette.neutral), new Color(palette.neutral));
-  track(grid.geometry);
-  track(grid.material);
+  const grid = floorGrid(track, palette.neutral);
   grid.position.y = FLOOR;
-  grid.material.transparent = true;
-  grid.material.opacity = 0.45;
   const drop = new Polyline(track, palette.output, 2, { opacity: 0.6 });
   const shadow = new Mesh(
-    track(new CircleGeometry(0.075, 28)),
+    // A disc: a ring of inner radius 0 has the triangles of three.js's CircleGeometry (and one of zero area a
+    // segment), and RingGeometry is in the views' code already.
+    track(new RingGeometry(0, 0.075, 28, 1)),
     track(new MeshBasicMaterial({ color: new Color(palette.text), transparent: true, opacity: 0.4, depthWrite: false })),
   );
   shadow.rotation.x = -Math.PI / 2;
