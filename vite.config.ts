@@ -279,8 +279,9 @@ const CORE_CODE = /[\\/]src[\\/](math|tex|params)[\\/]|[\\/]src[\\/]demos[\\/](c
 const VIEW_CODE = /[\\/]node_modules[\\/]three[\\/]|[\\/]src[\\/]stage[\\/](?!snapshot\.ts$)/;
 const QUESTION_PART = /[\\/]src[\\/]questions[\\/](s[1-7])\.ts$/;
 const QUESTION_PROGRESS = /[\\/]src[\\/](ui[\\/]progress|questions[\\/]seed|pages[\\/]progress-summary)\.ts$/;
-// Not src/questions/index.ts, which imports every part at once (the embed and instructors' pages use it).
-const QUESTION_CODE = /[\\/]src[\\/](questions[\\/](?!index\.)[\w-]+|ui[\\/]question[\w-]*|pages[\\/]questions-page)\.(ts|css)$/;
+// Not src/questions/index.ts, which imports every part at once (the embed and instructors' pages use it), nor
+// mistakes.ts, the mistakes in words, which the instructors' page alone shows.
+const QUESTION_CODE = /[\\/]src[\\/](questions[\\/](?!(index|mistakes)\.)[\w-]+|ui[\\/]question[\w-]*|pages[\\/]questions-page)\.(ts|css)$/;
 const DEMO_GROUPS = [
   {
     name: (id: string): string | null => {
