@@ -4,9 +4,8 @@
 // the demos around it have mounted. WebKit has no scroll anchoring, so a demo mounting above the target pushes it
 // down there; Chromium stands in for it here with `overflow-anchor: none` on every element, from before the first
 // layout.
-import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
-import { DEMO_IDS, expect, test } from './fixtures/index.ts';
+import { axe, DEMO_IDS, expect, test } from './fixtures/index.ts';
 
 /** As in WebKit: no element anchors the scroll. Injected when the document element exists, before anything is laid out. */
 function withoutScrollAnchoring(): void {
@@ -43,14 +42,7 @@ async function settledTop(page: Page, id: string): Promise<number> {
 }
 
 /** axe on the table of contents alone (the whole article is checked in budgets.spec.ts). */
-async function axeOnContents(page: Page, what: string): Promise<void> {
-  const results = await new AxeBuilder({ page })
-    .setLegacyMode(true)
-    .include('nav.toc')
-    .withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'best-practice'])
-    .analyze();
-  expect(results.violations.map((v) => `${v.id}: ${v.help}`), `axe on the contents, ${what}`).toEqual([]);
-}
+const axeOnContents = (page: Page, what: string): Promise<void> => axe(page, `the contents, ${what}`, { include: ['nav.toc'] });
 
 /** The page scrolls sideways by this much (0: it does not). */
 const sideways = (page: Page): Promise<number> => page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
