@@ -309,6 +309,8 @@ function createStage(): Stage | null {
   const listeners = new Set<StageEvents>();
   let frameRequested = false;
   let contextLost = false;
+  // Set by the test hook alone (hold): layout tests that scroll the whole article look at no picture.
+  let held = false;
   let frames = 0;
   let drawCalls = 0;
 
@@ -322,7 +324,7 @@ function createStage(): Stage | null {
 
   function drawFrame(): void {
     frameRequested = false;
-    if (contextLost) return;
+    if (contextLost || held) return;
     const { width, height } = fitCanvas(renderer, canvas);
     renderer.setScissorTest(false);
     renderer.clear();
@@ -373,7 +375,10 @@ function createStage(): Stage | null {
       contextLost,
     }),
   };
-  installTestHook(api, panes.byKey, loseExtension);
+  installTestHook(api, panes.byKey, loseExtension, (on) => {
+    held = on;
+    if (!on) requestFrame();
+  });
   printPictures((take) => {
     if (contextLost) return;
     drawEachPane(renderer, panes.byKey.values(), take);
@@ -402,6 +407,10 @@ export interface TestHook {
   /** Loses or restores the WebGL context (for the fault tests). */
   loseContext(): boolean;
   restoreContext(): boolean;
+  /** Stops drawing frames, or starts again (drawing the frame then due): for the layout tests, which scroll the whole
+   * article on several screen sizes and look at no picture, and would otherwise spend a third of their time drawing
+   * in software. */
+  hold(on: boolean): void;
 }
 
 declare global {
@@ -410,7 +419,7 @@ declare global {
   }
 }
 
-function installTestHook(api: Stage, panes: ReadonlyMap<string, MountedPane>, loseExt: WEBGL_lose_context | null): void {
+function installTestHook(api: Stage, panes: ReadonlyMap<string, MountedPane>, loseExt: WEBGL_lose_context | null, hold: (on: boolean) => void): void {
   window.__quaternionExplainer = {
     panes: () => [...panes.keys()],
     project(key, point) {
@@ -448,5 +457,6 @@ function installTestHook(api: Stage, panes: ReadonlyMap<string, MountedPane>, lo
       loseExt?.restoreContext();
       return !!loseExt;
     },
+    hold,
   };
 }

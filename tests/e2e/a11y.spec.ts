@@ -178,6 +178,8 @@ test.describe('phones', () => {
     await installFormulaCheck(page);
     await page.goto('index.html');
     await mountAll(page);
+    // Layout alone from here: the views are not drawn (at twice the pixels, in software) while the page scrolls.
+    await page.evaluate(() => window.__quaternionExplainer!.hold(true));
     await expectPhoneLayout(page, 'the article');
     // Scrolled through from top to bottom, no equation on screen is cut off without a sign that it scrolls.
     const clipped = await page.evaluate(async () => {

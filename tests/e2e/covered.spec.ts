@@ -23,6 +23,8 @@ test('at four laptop sizes and a phone\'s, scrolling through every demo, no cont
   await page.setViewportSize(SIZES[0]!);
   await page.goto('index.html');
   await mountAll(page);
+  // Nothing here looks at a picture: the views are not drawn while the page is scrolled, on five screens, in steps.
+  await page.evaluate(() => window.__quaternionExplainer!.hold(true));
   for (const size of SIZES) {
     await page.setViewportSize(size);
     const { covered, clipped } = await page.evaluate(async () => {
