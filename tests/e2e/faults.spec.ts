@@ -1,6 +1,6 @@
 // Faults and bad input: no WebGL on any page, context loss on a page of many views, hostile URL
-// values and postMessage payloads for every demo, and leaks over ten unmounts and remounts.
-import { chromium, type Page } from '@playwright/test';
+// values and postMessage payloads for every demo, and leaks over five unmounts and remounts.
+import { chromium, type Locator, type Page } from '@playwright/test';
 import fc from 'fast-check';
 import { CHROMIUM_FLAGS, findChromium } from '../../scripts/browser.mjs';
 import { isValid, type Schema } from '../../src/params/schema.ts';
@@ -111,6 +111,19 @@ test(`hostile URL values and postMessage payloads, demos ${part} of 2: no error,
 });
 }
 
+/** Moves the demo's first slider to an end: the sentence in words changes (a demo with no slider is left alone). */
+async function expectWordsFollowSlider(demo: Locator, what: string): Promise<void> {
+  const slider = demo.locator('input[type="range"]').first();
+  if ((await slider.count()) === 0) return;
+  const summary = demo.locator('.demo-summary');
+  const before = await summary.textContent();
+  const min = Number(await slider.getAttribute('min'));
+  const max = Number(await slider.getAttribute('max'));
+  const now = Number(await slider.inputValue());
+  await slider.fill(String(now === max ? min : max));
+  await expect(summary, `${what}: the words follow the slider`).not.toHaveText(before ?? '');
+}
+
 test('without WebGL, every page shows its fallback, the numbers follow the controls, and nothing throws', async ({ baseURL }) => {
   test.setTimeout(300_000);
   const browser = await chromium.launch({ executablePath: findChromium()?.path, args: [...CHROMIUM_FLAGS, '--disable-webgl', '--disable-webgl2', '--disable-3d-apis'] });
@@ -126,27 +139,23 @@ test('without WebGL, every page shows its fallback, the numbers follow the contr
     const withViews = await page.locator('figure.demo .demo-view:not([hidden])').count();
     expect(await page.locator('figure.demo .view-fallback').count()).toBe(withViews);
     expect(await page.locator('canvas').count()).toBe(0);
-    for (const id of DEMO_IDS) {
-      await page.goto(new URL(`embed.html?demo=${id}`, baseURL).href);
-      await page.waitForSelector('.demo--mounted');
-      if (await page.locator('.demo-view:not([hidden])').count()) await expect(page.locator('.view-fallback')).toContainText('WebGL');
-      // Move the first slider: the sentence in words changes.
-      const slider = page.locator('input[type="range"]').first();
-      if ((await slider.count()) === 0) continue;
-      const before = await page.locator('.demo-summary').textContent();
-      const min = Number(await slider.getAttribute('min'));
-      const max = Number(await slider.getAttribute('max'));
-      const now = Number(await slider.inputValue());
-      await slider.fill(String(now === max ? min : max));
-      await expect(page.locator('.demo-summary'), `${id}: the words follow the slider`).not.toHaveText(before ?? '');
-    }
+    // Each demo of the article without its view: move its first slider, and the sentence in words changes. (In the
+    // article, where all sixteen are: an embed page of each would cost a page load a demo for the same code.)
+    for (const id of DEMO_IDS) await expectWordsFollowSlider(page.locator(`#demo-${id}`), id);
+    // An embed page, the demo alone with its fallback.
+    await page.goto(new URL('embed.html?demo=rotate-vector', baseURL).href);
+    await page.waitForSelector('.demo--mounted');
+    await expect(page.locator('.view-fallback')).toContainText('WebGL');
+    await expectWordsFollowSlider(page.locator('figure.demo'), 'embed.html?demo=rotate-vector');
     expect(problems).toEqual([]);
   } finally {
     await browser.close();
   }
 });
 
-const ROUNDS = 10;
+// Five rounds: the DOM's, the listeners' and three.js's counts must come back exactly, which a leak of one node or
+// one listener a remount fails in any round; the heap's 10% over 80 remounts (28 MB) would catch 35 KB a remount.
+const ROUNDS = 5;
 
 /** What the page holds, from the browser's own counters after a full garbage collection. */
 interface HeapCensus {
@@ -182,7 +191,7 @@ async function inkPerPane(page: Page): Promise<Record<string, number>> {
   return out;
 }
 
-test('ten unmounts and remounts of every demo: three.js counts and DOM counts return, the heap stays within 10%; then a context loss, and every visible view draws again', async ({ page, consoleWatch }) => {
+test('five unmounts and remounts of every demo: three.js counts and DOM counts return, the heap stays within 10%; then a context loss, and every visible view draws again', async ({ page, consoleWatch }) => {
   test.setTimeout(300_000);
   // At composition, so that its two views are on screen and their resources uploaded every round.
   await page.goto('index.html');
