@@ -1,6 +1,6 @@
 // The questions for instructors (issue 18): the instructors' page lists every question, by part of the article, each
-// with an iframe snippet of its own, and axe finds nothing there; the example course page keeps a score table from the
-// answer messages of its question's frame, and of that frame only, and axe finds nothing there either. One page load
+// with an iframe snippet of its own (axe checks that page, questions and all, in a11y.spec.ts); the example course page keeps a score table from the
+// answer messages of its question's frame, and of that frame only, and axe finds nothing there. One page load
 // each.
 import type { Frame, Page } from '@playwright/test';
 import { QUESTIONS, QUESTIONS_BY_SECTION } from '../../src/questions/index.ts';
@@ -9,7 +9,7 @@ import { axe, expect, strictPolicy, test } from './fixtures/index.ts';
 
 const PREFIX = 'quaternion-explainer:';
 
-test("the instructors' page lists every question by part, each with its snippet; axe finds nothing", async ({ page }) => {
+test("the instructors' page lists every question by part, each with its snippet", async ({ page }) => {
   const policy = await strictPolicy(page);
   await page.goto(`${policy.base}instructors.html`);
   const entries = page.locator('#question-catalogue .question-entry');
@@ -48,7 +48,6 @@ test("the instructors' page lists every question by part, each with its snippet;
     expect(f.formulas, `${q.id}: the prompt's formulas typeset`).toBe(q.variant(1).prompt.split('\\(').length - 1);
   }
   await expect(page.locator(`#catalogue-${QUESTIONS[0]!.demo}`)).toHaveCount(1);
-  await axe(page, "the instructors' page with its questions");
   policy.expectClean();
 });
 
