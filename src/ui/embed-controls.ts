@@ -78,8 +78,9 @@ const conceal = (part: Element | null | undefined): void => void part?.classList
 /**
  * Applies a restriction to a mounted demo in `figure`: hides the controls and presets the reader may not use (out
  * of the tab order and the accessibility tree, as display: none is), the demo's own panel and, with no control,
- * Reset values (a figure for a lecture); and lays the rest out compactly: the view with the chosen controls under
- * it, the presets and the readouts beside, and the page's look (`display`, the embed page's) under the shorter of the two.
+ * Reset values (a figure for a lecture); and lays the rest out compactly: the presets and a matrix pipeline folded,
+ * the view, the readouts, the sentence, the chosen controls, the actions and the page's look (`display`, the embed
+ * page's) in that order, which embed-controls.css flows through two columns.
  */
 export function restrictControls(figure: HTMLElement, demo: AnyDemo, allowed: ReadonlySet<string>, display?: HTMLElement): void {
   for (const control of figure.querySelectorAll<HTMLElement>('.demo-controls > [data-param]')) {
@@ -87,40 +88,59 @@ export function restrictControls(figure: HTMLElement, demo: AnyDemo, allowed: Re
   }
   const chips = figure.querySelectorAll('.demo-presets > .chip');
   demo.presets?.forEach((preset, i) => presetAllowed(preset, allowed) || conceal(chips[i]));
-  if (!demo.presets?.some((p) => presetAllowed(p, allowed))) conceal(figure.querySelector('.demo-presets'));
+  const offered = demo.presets?.filter((p) => presetAllowed(p, allowed)).length ?? 0;
+  const bar = figure.querySelector('.demo-presets');
+  if (offered === 0) conceal(bar);
   if (allowed.size === 0) conceal(figure.querySelector('.demo-controls'));
   // The demo's own panel, beside or below: the host's parts of the side column are known by their classes.
   conceal(figure.querySelector('.demo-below'));
   for (const part of figure.querySelectorAll('.demo-side > :not(.demo-presets, .demo-controls, .demo-readouts, .demo-summary, .demo-notices, .demo-actions, .visually-hidden)')) conceal(part);
   conceal(figure.querySelector('.demo-concealed-note'));
+  // A preset is a shortcut, not one of the chosen controls: folded, a row of them (four long ones are 200 px in a
+  // column) leaves the controls and the readouts the frame's height.
+  if (bar && offered > 0) foldInto(`Presets (${offered})`, 'demo-presets-fold', [bar]);
   const reset = [...figure.querySelectorAll('.demo-actions > button')].find((b) => b.textContent === 'Reset values');
   if (allowed.size === 0) conceal(reset);
+  foldMatrices(figure.querySelector('.demo-readouts'));
   const view = figure.querySelector('.demo-view');
   const side = figure.querySelector<HTMLElement>('.demo-side');
   if (!view || !side) return;
-  const column = h('div', { class: 'demo-compact-column' });
-  view.before(column);
-  // The presets stay at the head of the side column, which the readouts alone would leave the shorter.
-  column.append(view, ...[figure.querySelector('.demo-controls')].filter((x) => x !== null));
+  // The view in a box of its own, out of phone-layout.css's reach: a view of many panes there lays out the whole of
+  // .demo-main, whose parts here flow in columns instead.
+  const box = h('div', { class: 'demo-compact-view' });
+  view.before(box);
+  box.append(view);
+  // The parts flow through two columns (embed-controls.css): the view and the numbers it shows first, then the
+  // controls, which so come beside the view, and their presets, then the actions and the page's look (a phone's one
+  // column: the same).
+  const after = [figure.querySelector('.demo-controls'), figure.querySelector('.demo-presets-fold')].filter((x) => x !== null);
+  figure.querySelector('.demo-summary')?.after(...after);
   figure.classList.add('demo--compact');
-  if (display) keepUnderShorter(display, column, side);
+  if (display) side.append(display);
 }
 
+/** Readouts with this many matrices or more fold them in the compact layout. */
+const FOLD_FROM = 3;
+
 /**
- * Keeps `display` at the foot of the shorter of two columns side by side, each measured without it (so that moving
- * it never changes the choice), again whenever either changes size: the view's panes come with its code, after the
- * mount, and a phone turned may put the columns side by side.
+ * Folds a demo's matrix pipeline, where its readouts show several matrices, into one closed section in its place:
+ * the lines from the first matrix to the one after the last (the point they draw). circle-simulation's three 4 × 4
+ * matrices (ExportToMatrix, GL_MODELVIEW and their product) and its drawn point are about 430 px tall and wider than
+ * a column; its readouts would otherwise be 1,000 px, two frames of 560 beside its view. A line the host updates
+ * stays where it is moved: the host keeps each line and changes it in place (readouts.ts).
  */
-function keepUnderShorter(display: HTMLElement, a: HTMLElement, b: HTMLElement): void {
-  const without = (column: HTMLElement): number => column.offsetHeight - (display.parentElement === column ? display.offsetHeight : 0);
-  const place = (): void => {
-    // In one column (a phone), the foot of the last.
-    const sideBySide = b.getBoundingClientRect().left >= a.getBoundingClientRect().right - 1;
-    const target = sideBySide && without(a) <= without(b) ? a : b;
-    if (display.parentElement !== target) target.append(display);
-  };
-  place();
-  const watch = new ResizeObserver(place);
-  watch.observe(a);
-  watch.observe(b);
+function foldMatrices(readouts: Element | null): void {
+  const rows = [...(readouts?.querySelectorAll<HTMLElement>(':scope > .readout') ?? [])];
+  const matrices = rows.filter((r) => r.querySelector(':scope > .readout-display'));
+  if (matrices.length < FOLD_FROM) return;
+  const pipeline = rows.slice(rows.indexOf(matrices[0]!), rows.indexOf(matrices.at(-1)!) + 2);
+  const names = pipeline.map((r) => r.querySelector('.readout-label')?.textContent ?? '').join(', ');
+  foldInto(`The matrix pipeline: ${names}`, 'readout-fold', pipeline);
+}
+
+/** Puts `parts` into a closed <details> headed `title`, where the first of them was. */
+function foldInto(title: string, className: string, parts: readonly Element[]): void {
+  const fold = h('details', { class: `compact-fold ${className}` }, h('summary', {}, title));
+  parts[0]!.before(fold);
+  fold.append(...parts);
 }

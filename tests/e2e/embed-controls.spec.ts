@@ -3,9 +3,10 @@
 // focus or find in the accessibility tree, the content within the frame); controls=axis-and-angle in 720 × 760 (those
 // two controls alone, the reader's angle followed by the words, the presets that set another parameter hidden,
 // Reset values changing only what the reader may change, the host still setting v); and a bad value said at the
-// top of the frame and in ready's notices, every control kept.
+// top of the frame and in ready's notices, every control kept. Then every demo's compact page, one after another in
+// one page: controls=none within 720 × 560, and for the tightest demos their two tallest controls within 720 × 760.
 import type { Frame, Page } from '@playwright/test';
-import { decodePng, expect, MESSAGE_LOG_SCRIPT, PREFIX, received, subfolderBase, test } from './fixtures/index.ts';
+import { decodePng, DEMO_IDS, expect, MESSAGE_LOG_SCRIPT, PREFIX, received, subfolderBase, test } from './fixtures/index.ts';
 
 const FRAMES = [
   { id: 'none', controls: 'none', height: 560 },
@@ -94,4 +95,57 @@ test('controls=: none, a list and a bad value, from a course page on another ori
   expect(await top.evaluate((e) => e.getBoundingClientRect().bottom)).toBeLessThanOrEqual(560);
   await expect(bad.getByRole('slider').first()).toBeVisible();
   expect(await bad.locator('.demo-controls > [data-param]').count()).toBe(5);
+});
+
+/** Opens a demo's compact embed page in `page` and waits for its layout: compact, and the view's panes in (the view's
+ * code comes after the mount) or no view at all (errata). The picture need not be drawn: it takes no room. */
+async function openCompact(page: Page, id: string, controls: string, height: number): Promise<void> {
+  await page.setViewportSize({ width: 720, height });
+  await page.goto(`embed.html?demo=${id}&controls=${controls}`);
+  await page.locator('figure.demo.demo--compact .demo-panes .pane, figure.demo.demo--compact .demo-view[hidden]').first().waitFor({ state: 'attached' });
+}
+
+/** How far the page's content reaches down (the embed page's root's bottom: the document is never shorter than the
+ * frame) and across (the document's width, more than the frame's if anything sticks out sideways). */
+const extent = (page: Page): Promise<{ bottom: number; width: number }> =>
+  page.evaluate(() => ({ bottom: Math.ceil(document.getElementById('embed-root')!.getBoundingClientRect().bottom), width: document.documentElement.scrollWidth }));
+
+/**
+ * The names of the two tallest controls as the compact layout sets them (the same column width), measured in the
+ * controls=none page by showing them for a moment. The tallest pair is the one most likely not to fit: the rest of
+ * the page (view, readouts, sentence, actions) is the same whichever two are chosen, but the presets those two allow.
+ */
+function tallestTwo(page: Page): Promise<string[]> {
+  return page.evaluate(() => {
+    const hidden = [...document.querySelectorAll<HTMLElement>('.demo-controls, .demo-controls > [data-param]')];
+    for (const e of hidden) e.classList.remove('demo-part--concealed');
+    const heights = [...document.querySelectorAll<HTMLElement>('.demo-controls > [data-param]')].map((e) => ({ name: e.dataset.param!, height: e.offsetHeight }));
+    for (const e of hidden) e.classList.add('demo-part--concealed');
+    return heights.sort((a, b) => b.height - a.height).slice(0, 2).map((c) => c.name);
+  });
+}
+
+/**
+ * The demos whose tallest pair of controls came within 30 px of 760 when every pair of every demo was measured (the
+ * others' tallest were 556–688 px): their two tallest are opened too. A page load each costs about a second here, and
+ * all sixteen demos twice took half a minute.
+ */
+const TIGHTEST_PAIRS = ['axis-angle-matrix', 'conjugate-norm-inverse', 'interpolation', 'circle-simulation', 'color-rotation'];
+
+test('every demo compact: controls=none within 720 × 560, the two tallest controls within 720 × 760, nothing sideways', async ({ page }) => {
+  expect(TIGHTEST_PAIRS.every((id) => DEMO_IDS.includes(id))).toBe(true);
+  const over: string[] = [];
+  const check = async (what: string, height: number): Promise<void> => {
+    const { bottom, width } = await extent(page);
+    if (bottom > height || width > 720) over.push(`${what}: ${width} × ${bottom}`);
+  };
+  for (const id of DEMO_IDS) {
+    await openCompact(page, id, 'none', 560);
+    await check(`${id} none`, 560);
+    if (!TIGHTEST_PAIRS.includes(id)) continue;
+    const pair = (await tallestTwo(page)).join(',');
+    await openCompact(page, id, pair, 760);
+    await check(`${id} ${pair}`, 760);
+  }
+  expect(over, 'compact pages larger than their frames (720 × 560 with no control, 720 × 760 with two)').toEqual([]);
 });
