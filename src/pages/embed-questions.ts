@@ -3,6 +3,7 @@
 // the course page (the `answer` message of src/pages/embed-api.ts), and its ready and state messages name the
 // questions. An unknown id or part lists what there is.
 import { h } from '../dom/dom.ts';
+import { asksOf } from '../questions/asks.ts';
 import { QUESTIONS, QUESTIONS_BY_SECTION, findQuestion } from '../questions/index.ts';
 import { SECTIONS, type QuestionDef, type SectionId } from '../questions/types.ts';
 import { readerSeed } from '../ui/progress.ts';
@@ -35,7 +36,7 @@ function byDemo(defs: readonly QuestionDef[]): Map<string, QuestionDef[]> {
 
 function listQuestions(main: HTMLElement, message: string): void {
   const list = h('ul', { class: 'demo-list' });
-  for (const q of QUESTIONS) list.append(h('li', {}, h('a', { href: `?question=${encodeURIComponent(q.id)}` }, q.id), ` (${q.section}, ${q.demo}): ${q.asks}`));
+  for (const q of QUESTIONS) list.append(h('li', {}, h('a', { href: `?question=${encodeURIComponent(q.id)}` }, q.id), ` (${q.section}, ${q.demo}): ${asksOf(q.id)}`));
   main.replaceChildren(h('h1', {}, 'Quaternion explainer questions'), h('p', { class: 'notice notice-warn' }, message), list);
   document.title = 'Questions — Quaternions as rotations';
 }

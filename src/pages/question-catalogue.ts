@@ -6,6 +6,7 @@
 import type { AnyDemo } from '../demos/contract.ts';
 import { h } from '../dom/dom.ts';
 import { ACCEPTED } from '../questions/answer.ts';
+import { asksOf } from '../questions/asks.ts';
 import { QUESTIONS_BY_SECTION } from '../questions/index.ts';
 import { KIND_WORDS, MISTAKES, SECTIONS, type AnswerSpec, type Match, type QuestionDef, type SectionId } from '../questions/types.ts';
 import { renderInlineText } from '../tex/index.ts';
@@ -95,7 +96,7 @@ function questionEntry(q: QuestionDef, demos: ReadonlyMap<string, AnyDemo>, base
     'article',
     { class: 'question-entry', id: `question-${q.id}`, 'aria-labelledby': titleId },
     h('h4', { id: titleId }, h('code', {}, q.id), ' ', h('span', { class: 'question-kind' }, KIND_WORDS[q.kind])),
-    h('p', {}, q.asks),
+    h('p', {}, asksOf(q.id)),
     h(
       'dl',
       { class: 'question-facts' },

@@ -8,7 +8,7 @@ import { rng, normaliseSeed, type Rng } from './seed.ts';
 import { NOTHING_HIDDEN, type AnswerSpec, type Choice, type Hidden, type MistakeId, type QuestionDef, type Variant } from './types.ts';
 
 /** What a question is, apart from its functions. */
-type Common = Pick<QuestionDef, 'id' | 'section' | 'kind' | 'demo' | 'asks' | 'mistakes'>;
+type Common = Pick<QuestionDef, 'id' | 'section' | 'kind' | 'demo' | 'mistakes'>;
 
 /** What a question's generator gives: a variant without its identity, and with nothing hidden unless it says so. */
 export type Draft = Omit<Variant, 'question' | 'seed' | 'hide'> & { readonly hide?: Hidden };

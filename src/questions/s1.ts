@@ -28,7 +28,6 @@ const glRotatedEntry = defineQuestion({
   section: 's1',
   kind: 'compute',
   demo: 'axis-angle-matrix',
-  asks: 'An entry of the glRotated matrix of eq. 1 for a given axis and angle.',
   mistakes: ['transposed', 'not-normalised', 'printed'],
   draw(r) {
     const pick = r.pick(RATIONAL_AXES);
@@ -74,7 +73,6 @@ const thirdTurn = defineQuestion({
   section: 's1',
   kind: 'predict',
   demo: 'axis-angle-matrix',
-  asks: 'Where a basis vector goes under glRotated(±120°, 1, 1, 1).',
   mistakes: ['other-direction'],
   draw(r) {
     const e = r.int(0, 2);
@@ -110,7 +108,6 @@ const swapAxes = defineSetDemo({
   kind: 'set-demo',
   demo: 'axis-angle-matrix',
   model: axisAngleMatrix_,
-  asks: 'Set an axis and an angle whose matrix swaps two basis vectors.',
   mistakes: ['quarter-turn'],
   draw(r) {
     const [a, b] = r.pick([[0, 1], [1, 2], [0, 2]] as const);
@@ -158,7 +155,6 @@ const notEulerAngles = defineQuestion({
   section: 's1',
   kind: 'choose',
   demo: 'axis-angle-matrix',
-  asks: 'What eq. 1 is built from: one axis and one angle, not Euler angles.',
   mistakes: ['misconception'],
   draw(r) {
     const beta = r.pick([30, 45, 60, 90, 120]);

@@ -49,7 +49,6 @@ const tableOneModulus = defineQuestion({
   section: 's2',
   kind: 'compute',
   demo: 'triplet-modulus',
-  asks: 'The squared length |z₁z₂|² of a product of triplets, as in Table 1.',
   mistakes: ['modulus-assumed', 'other-rule'],
   draw(r) {
     const { z1, z2 } = failingPair(r);
@@ -86,7 +85,6 @@ const whyModulusFails = defineQuestion({
   section: 's2',
   kind: 'choose',
   demo: 'triplet-modulus',
-  asks: 'Why multiplying triplets breaks the law of the modulus.',
   mistakes: ['misconception'],
   draw(r) {
     const { z1, z2 } = failingPair(r);
@@ -134,7 +132,6 @@ const unitProduct = defineQuestion({
   section: 's2',
   kind: 'predict',
   demo: 'ijk-table',
-  asks: 'The product of two of i, j, k in a given order (ij = k but ji = −k).',
   mistakes: ['other-order', 'square-rule'],
   draw(r) {
     const [a, b] = unitPair(r);
@@ -166,7 +163,6 @@ const ijkCell = defineSetDemo({
   kind: 'set-demo',
   demo: 'ijk-table',
   model: ijkTable,
-  asks: 'Pick the cell of the table whose product is a given signed unit.',
   mistakes: ['other-order'],
   draw(r) {
     const [a, b] = unitPair(r);
@@ -213,7 +209,6 @@ const productEq6 = defineQuestion({
   section: 's2',
   kind: 'compute',
   demo: 'hamilton-product',
-  asks: 'The Hamilton product PQ of two quaternions, by eq. 6.',
   mistakes: ['cross-sign', 'dot-sign', 'no-cross'],
   draw(r) {
     let p: Quat, q: Quat;
@@ -255,7 +250,6 @@ const inverseQuestion = defineQuestion({
   section: 's2',
   kind: 'compute',
   demo: 'conjugate-norm-inverse',
-  asks: 'The inverse q⁻¹ = q*/N²(q) of a quaternion that is not a unit quaternion.',
   mistakes: ['conjugate-for-inverse', 'norm-not-squared'],
   draw(r) {
     let q: Quat;

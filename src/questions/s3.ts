@@ -21,7 +21,6 @@ const realPartOfQv = defineQuestion({
   section: 's3',
   kind: 'predict',
   demo: 'why-sandwich',
-  asks: 'The real part of Q v, one quaternion times a vector.',
   mistakes: ['dot-sign', 'not-zero'],
   draw(r) {
     let q: Quat, v: Vec3;
@@ -70,7 +69,6 @@ const pureQv = defineSetDemo({
   kind: 'set-demo',
   demo: 'why-sandwich',
   model: whySandwich,
-  asks: 'Set a vector v for which Q v happens to be a vector.',
   mistakes: ['along-axis', 'given-changed'],
   draw(r) {
     const q = smallQ(r);
@@ -111,7 +109,6 @@ const whyPure = defineQuestion({
   section: 's3',
   kind: 'choose',
   demo: 'why-sandwich',
-  asks: 'Why Q v Q* is a vector for every v.',
   mistakes: ['misconception'],
   draw(r) {
     const [name, tex] = r.pick([['Q v Q*', 'Q\\,v\\,Q^{*}'], ['Q* v Q', 'Q^{*}v\\,Q']] as const);

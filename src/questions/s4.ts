@@ -18,7 +18,6 @@ const jAboutI = defineQuestion({
   section: 's4',
   kind: 'predict',
   demo: 'rotate-vector',
-  asks: 'Where Q v Q* takes j, with Q = cos α + i sin α in the paper’s encoding (the turn is 2α).',
   mistakes: ['turn-not-doubled', 'other-direction'],
   draw(r) {
     const alpha = r.pick([30, 45, 60, 90, 120, 135, 150, -30, -45, -60]);
@@ -52,7 +51,6 @@ const halfAngle = defineQuestion({
   section: 's4',
   kind: 'compute',
   demo: 'rotate-vector',
-  asks: 'The unit quaternion Q = cos(θ/2) + û sin(θ/2) of a turn by θ.',
   mistakes: ['full-angle', 'other-direction'],
   draw(r) {
     const u = r.pick(HALF_ANGLE_AXES);
@@ -85,7 +83,6 @@ const minusQ = defineQuestion({
   section: 's4',
   kind: 'predict',
   demo: 'double-cover',
-  asks: 'What the object does when q is replaced by −q.',
   mistakes: ['misconception', 'other-direction'],
   draw(r) {
     const e = r.int(0, 2);
@@ -117,7 +114,6 @@ const fullTurn = defineSetDemo({
   kind: 'set-demo',
   demo: 'double-cover',
   model: doubleCover,
-  asks: 'Set the turn so that the object is back where it started, with q = −1 (or q = 1 again).',
   mistakes: ['full-turn', 'given-changed'],
   draw(r) {
     const e = r.int(0, 2);

@@ -43,7 +43,6 @@ const matrixEntry = defineQuestion({
   section: 's5',
   kind: 'compute',
   demo: 'matrix-form',
-  asks: 'An entry of the matrix M(Q) of Q v Q* for a given unit quaternion.',
   mistakes: ['transposed', 'printed'],
   draw(r) {
     const { whole, n, q } = rationalUnit(r);
@@ -78,7 +77,6 @@ const transposeTurn = defineQuestion({
   section: 's5',
   kind: 'predict',
   demo: 'matrix-form',
-  asks: 'Where the transposed matrix M(Q)ᵀ takes a vector (the turn by −θ).',
   mistakes: ['other-direction'],
   draw(r) {
     const a = r.int(0, 2);
@@ -112,7 +110,6 @@ const transposeMeaning = defineQuestion({
   section: 's5',
   kind: 'choose',
   demo: 'matrix-form',
-  asks: 'What the transposed matrix M(Q)ᵀ is.',
   mistakes: ['misconception', 'minus-q'],
   draw(r) {
     const theta = r.pick([40, 70, 120, 150]);

@@ -14,7 +14,6 @@ const incompleteTurn = defineQuestion({
   section: 's6',
   kind: 'choose',
   demo: 'circle-simulation',
-  asks: 'Why the paper saw the turn about y as incomplete (and about x as a straight line).',
   mistakes: ['misconception', 'turn-not-doubled', 'other-direction'],
   draw(r) {
     const about = r.pick(['y', 'x'] as const);
@@ -52,7 +51,6 @@ const frontView = defineQuestion({
   section: 's6',
   kind: 'predict',
   demo: 'circle-simulation',
-  asks: 'Where the paper’s simulation puts a point of the circle turned about y or x, depth included.',
   mistakes: ['other-direction', 'half-of-turn'],
   draw(r) {
     const about = r.pick(['y', 'x'] as const);
@@ -98,7 +96,6 @@ const blueAboutGreen = defineQuestion({
   section: 's6',
   kind: 'predict',
   demo: 'color-rotation',
-  asks: 'The colour flat blue becomes when turned about green, with RGB or BGR order and M or Mᵀ.',
   mistakes: ['bgr-as-rgb', 'other-direction', 'misconception'],
   draw(r) {
     const order = r.pick(['rgb', 'bgr'] as const);

@@ -29,7 +29,6 @@ const sameOrientation = defineSetDemo({
   kind: 'set-demo',
   demo: 'gimbal-lock',
   model: gimbalLock,
-  asks: 'At gimbal lock, the roll that gives the same orientation with another yaw.',
   mistakes: ['euler-sum', 'given-changed'],
   draw(r) {
     const pitch = r.pick([90, -90]);
@@ -82,7 +81,6 @@ const eulerOrder = defineQuestion({
   section: 's7',
   kind: 'compute',
   demo: 'gimbal-lock',
-  asks: 'The quaternion of three Euler angles in the order ZYX, q = q_z(ψ) q_y(θ) q_x(φ).',
   mistakes: ['euler-order', 'full-angle'],
   draw(r) {
     const yaw = r.pick([90, -90, 180]);
@@ -129,7 +127,6 @@ const slerpSpeed = defineQuestion({
   section: 's7',
   kind: 'predict',
   demo: 'interpolation',
-  asks: 'The angular speed of slerp from A to B (the turn from A to B the short way).',
   mistakes: ['half-of-turn', 'long-way'],
   draw(r) {
     const { axis, angleA, angleB } = sameAxisPair(r);
@@ -162,7 +159,6 @@ const nlerpAgainstSlerp = defineQuestion({
   section: 's7',
   kind: 'choose',
   demo: 'interpolation',
-  asks: 'How nlerp differs from slerp between the same two orientations.',
   mistakes: ['misconception', 'long-way'],
   draw(r) {
     const { axis, angleA, angleB } = sameAxisPair(r);
@@ -192,7 +188,6 @@ const pqAgainstQp = defineQuestion({
   section: 's7',
   kind: 'predict',
   demo: 'composition',
-  asks: 'Where the nose points after the rotation PQ (Q first, then P).',
   mistakes: ['other-order'],
   draw(r) {
     for (;;) {
@@ -244,7 +239,6 @@ const sphereDistance = defineSetDemo({
   kind: 'set-demo',
   demo: 'hypersphere',
   model: hypersphere,
-  asks: 'Set the angle whose quaternion projects to a given distance from the centre.',
   mistakes: ['minus-q', 'quarter-angle'],
   draw(r) {
     const { theta, d, minusAngle, quarterAngle } = distanceTask(r);
@@ -302,7 +296,6 @@ const spherePoint = defineQuestion({
   section: 's7',
   kind: 'compute',
   demo: 'hypersphere',
-  asks: 'The unit quaternion that the projection from −1 sends to a given point.',
   mistakes: ['minus-q', 'not-unit'],
   draw(r) {
     const p = projectedPoint(r);

@@ -141,8 +141,6 @@ export interface QuestionDef {
   readonly kind: QuestionKind;
   /** The demo it sits beside (an id of src/demos/registry.ts). */
   readonly demo: string;
-  /** What it asks, in a few words (the instructors' page). */
-  readonly asks: string;
   /** The mistakes it recognises from the value. */
   readonly mistakes: readonly MistakeId[];
   variant(seed: number): Variant;

@@ -10,6 +10,7 @@ import { defaults, isValid, type ParamValue } from '../../../src/params/schema.t
 import { QUESTIONS, QUESTIONS_BY_SECTION, findQuestion } from '../../../src/questions/index.ts';
 import { MISTAKES, SECTIONS, type Answer, type MistakeId, type Params, type QuestionDef, type Variant } from '../../../src/questions/types.ts';
 import { parseTex } from '../../../src/tex/index.ts';
+import { ASKS, asksOf } from '../../../src/questions/asks.ts';
 import { parseAnswer } from '../../../src/questions/answer.ts';
 import { closeness } from '../../../src/questions/check.ts';
 import { equivalentForms, inlineTex, lastValue, negated, typed } from './forms.ts';
@@ -226,3 +227,11 @@ function otherValue(spec: AnyDemo['params'][number], value: ParamValue): ParamVa
   if (spec.kind === 'quaternion') return (value as readonly number[]).map((x) => (x === spec.min ? spec.max : spec.min)) as unknown as ParamValue;
   return undefined;
 }
+
+describe('what each question asks, in words (src/questions/asks.ts, apart from the questions the article loads)', () => {
+  it('has a sentence for every question and none for a question that does not exist', () => {
+    for (const q of QUESTIONS) expect(asksOf(q.id), q.id).toMatch(/^[A-Z].*\.$/);
+    expect(Object.keys(ASKS).sort()).toEqual(QUESTIONS.map((q) => q.id).sort());
+    expect(() => asksOf('no-such-question')).toThrow(RangeError);
+  });
+});
