@@ -266,22 +266,30 @@ function previewHeaders(csp: boolean): Plugin {
  * a part's demos as the reader nears them, and gzip compresses a part's code as one text far better
  * than as a dozen small files (measured: the demos' code 95 KB gzipped as one text, 117 KB as 54 files).
  * Views (with three.js) and models stay apart, so that a demo's text and controls come before its 3D view.
+ * §6's two demos, the smallest part's, share §7's chunks (so do their questions): the three parts are then of a
+ * size (13.5, 20.8 and 19.3 KB of models), and gzip packs §6 and §7 as one text 2.2 KB smaller than as two.
  */
 export const DEMO_PARTS: Readonly<Record<string, string>> = {
   'axis-angle-matrix': 'algebra', 'triplet-modulus': 'algebra', 'ijk-table': 'algebra', 'hamilton-product': 'algebra', 'conjugate-norm-inverse': 'algebra',
   'why-sandwich': 'operator', 'rotate-vector': 'operator', 'double-cover': 'operator', 'matrix-form': 'operator', errata: 'operator',
-  'circle-simulation': 'simulations', 'color-rotation': 'simulations',
-  'gimbal-lock': 'beyond', interpolation: 'beyond', composition: 'beyond', hypersphere: 'beyond',
+  'circle-simulation': 'simulations-beyond', 'color-rotation': 'simulations-beyond',
+  'gimbal-lock': 'simulations-beyond', interpolation: 'simulations-beyond', composition: 'simulations-beyond', hypersphere: 'simulations-beyond',
 };
 const DEMO_FILE = /[\\/]src[\\/]demos[\\/]([a-z-]+)[\\/]([\w.-]+)$/;
-const CORE_CODE = /[\\/]src[\\/](math|tex|params)[\\/]|[\\/]src[\\/]demos[\\/](common[\\/]|contract\.ts$)/;
+const CORE_CODE = /[\\/]src[\\/](math|tex|params)[\\/]|[\\/]src[\\/]demos[\\/](common[\\/]|contract\.ts$|registry\.ts$)|[\\/]src[\\/]ui[\\/]links\.ts$/;
 // Not src/stage/snapshot.ts, which Save image and Copy image load at their first click.
 const VIEW_CODE = /[\\/]node_modules[\\/]three[\\/]|[\\/]src[\\/]stage[\\/](?!snapshot\.ts$)/;
-const QUESTION_PART = /[\\/]src[\\/]questions[\\/](s[1-7])\.ts$/;
+const QUESTION_SECTION = /[\\/]src[\\/]questions[\\/](s[1-7])\.ts$/;
+/**
+ * The questions' code by the same parts as the demos', each section's with the demos it sits beside: a part's
+ * questions load with its first, and gzip packs them as one text better than as a file a section (measured: §1–§2's
+ * 7.2 KB as two files, 6.7 KB as one; §3–§5's 7.5 KB as three, 6.4 KB as one).
+ */
+const QUESTION_PARTS: Readonly<Record<string, string>> = { s1: 'algebra', s2: 'algebra', s3: 'operator', s4: 'operator', s5: 'operator', s6: 'simulations-beyond', s7: 'simulations-beyond' };
 const QUESTION_PROGRESS = /[\\/]src[\\/](ui[\\/]progress|questions[\\/]seed|pages[\\/]progress-summary)\.ts$/;
 // Not src/questions/index.ts, which imports every part at once (the embed and instructors' pages use it), nor
-// mistakes.ts, the mistakes in words, which the instructors' page alone shows.
-const QUESTION_CODE = /[\\/]src[\\/](questions[\\/](?!(index|mistakes)\.)[\w-]+|ui[\\/]question[\w-]*|pages[\\/]questions-page)\.(ts|css)$/;
+// mistakes.ts and asks.ts, the mistakes and what each question asks in words, which only those pages show.
+const QUESTION_CODE = /[\\/]src[\\/](questions[\\/](?!(index|mistakes|asks)\.)[\w-]+|ui[\\/]question[\w-]*|pages[\\/]questions-page)\.(ts|css)$/;
 const DEMO_GROUPS = [
   {
     name: (id: string): string | null => {
@@ -294,11 +302,11 @@ const DEMO_GROUPS = [
   },
   {
     // The questions' code apart from the demos', so that each is measured against its own budget: each part's
-    // questions (questions-s1 …), the code they share with the page's question UI (questions), and the reader's
+    // questions (questions-algebra …), the code they share with the page's question UI (questions), and the reader's
     // progress, which the article's contents show from the start (questions-progress).
     name: (id: string): string | null => {
-      const part = QUESTION_PART.exec(id);
-      if (part) return `questions-${part[1]!}`;
+      const section = QUESTION_SECTION.exec(id);
+      if (section) return `questions-${QUESTION_PARTS[section[1]!]!}`;
       if (QUESTION_PROGRESS.test(id)) return 'questions-progress';
       return QUESTION_CODE.test(id) ? 'questions' : null;
     },
@@ -307,7 +315,9 @@ const DEMO_GROUPS = [
   {
     // What every demo's model needs (the math, the typesetter, the parameters, the demos' shared words and forms)
     // in one chunk, and three.js with the stage in one more: gzip packs each far better as one text than as a dozen
-    // small files (measured: 18.0 KB as ten files, 15.9 KB as one; 148.3 KB as seven, 146.7 KB as one).
+    // small files (measured: 18.0 KB as ten files, 15.9 KB as one; 148.3 KB as seven, 146.7 KB as one). The demos'
+    // registry and the pages' addresses (src/ui/links.ts) go with the core: every page that loads one loads the other
+    // (0.2 KB less than as a chunk of their own).
     name: (id: string): string | null => (CORE_CODE.test(id) ? 'core' : VIEW_CODE.test(id) ? 'three' : null),
     includeDependenciesRecursively: false,
   },

@@ -1,5 +1,5 @@
-// Each part's questions as a chunk of its own, loaded with that part of the article (never before its text): the
-// article's question blocks name their part. The embed and instructors' pages, which need them all, read index.ts.
+// Each section's questions loaded with that part of the article (never before its text): the article's question
+// blocks name their section, and vite.config.ts puts a part's sections in one chunk, as it does the part's demos. The embed and instructors' pages, which need them all, read index.ts.
 import type { QuestionDef, SectionId } from './types.ts';
 
 export const loadSection: Readonly<Record<SectionId, () => Promise<readonly QuestionDef[]>>> = {

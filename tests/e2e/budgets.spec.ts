@@ -4,9 +4,8 @@
 // demo, a drawn pixel of the expected colour, nothing drawn while idle or on its own, nothing drawn
 // out of sight, axe in both colour schemes, zero policy violations and zero requests to other
 // hosts. Budgets: JavaScript before the text and first equation ≤ 40 KB gzipped; all JavaScript of
-// the article ≤ 250 KB with every demo loaded; with every question too ≤ 290 KB for now (issue 18 asks for 270: the
-// questions' code is 35 KB, over its 20; until it is trimmed this holds it from growing); the whole article as first
-// loaded ≤ 500 KB (gzipped).
+// the article ≤ 250 KB with every demo loaded; with every question too ≤ 270 KB (issue 18); the whole article as
+// first loaded ≤ 500 KB (gzipped).
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
@@ -67,13 +66,13 @@ test('the article scrolled through: weight within budget, one WebGL2 context, dr
   const all = sum(() => true);
   console.log(
     `budget: article as first loaded: ${kb(firstLoad)} (budget 500 KB); every demo loaded: JavaScript ${kb(demosJs)} (budget 250 KB), ` +
-      `with every question too ${kb(js)} (budget 290 KB, aim 270 KB; the questions' code ${kb(questionsJs)}), fonts ${kb(sum((b) => b.type === 'font'))}, ` +
+      `with every question too ${kb(js)} (budget 270 KB; the questions' code ${kb(questionsJs)}), fonts ${kb(sum((b) => b.type === 'font'))}, ` +
       `CSS ${kb(sum((b) => b.type === 'stylesheet'))}, HTML ${kb(sum((b) => b.type === 'document'))}, everything ${kb(all)}, gzipped, ${bodies.length} files`,
   );
   expect(firstLoad).toBeLessThanOrEqual(500 * KB);
   expect(questionsJs, 'the questions loaded with their parts').toBeGreaterThan(0);
   expect(demosJs).toBeLessThanOrEqual(250 * KB);
-  expect(js).toBeLessThanOrEqual(290 * KB);
+  expect(js).toBeLessThanOrEqual(270 * KB);
 
   // On a laptop's screen the demos are wider than the text, and still inside their sections.
   await expectInsideSections(page, 'the article at 1280 px');
