@@ -121,6 +121,34 @@ function showVerdict(el: HTMLElement, v: { readonly fails: boolean; readonly tex
   setVerdict(el, v.fails, v.text, v.text);
 }
 
+/** A verdict shown on its line and on the card (data-fails), where the tests and the styles read it. */
+function judge(card: HTMLElement, line: HTMLElement, v: { readonly fails: boolean; readonly text: string }): void {
+  showVerdict(line, v);
+  card.dataset.fails = String(v.fails);
+}
+
+/** A card's shell, the same for every misprint: its heading, what is wrong (in one text or a few), then its formulas
+ * and checks. */
+function cardShell(id: ItemId, title: string, what: string | readonly string[], ...parts: (HTMLElement | null)[]): HTMLElement {
+  return h(
+    'article',
+    { class: 'er-card', 'data-item': id, 'aria-labelledby': `er-${id}-title` },
+    h('h3', { class: 'er-title', id: `er-${id}-title` }, title),
+    h('p', { class: 'er-what' }, ...(typeof what === 'string' ? [what] : what)),
+    ...parts,
+  );
+}
+
+/** The printed formula beside the corrected one (one above the other when `stack`, for the wide ones). */
+function printedAndCorrected(printed: HTMLElement, corrected: HTMLElement, stack = false): HTMLElement {
+  return h('div', { class: stack ? 'er-pair er-pair--stack' : 'er-pair' }, printed, corrected);
+}
+
+/** The live check under a card's formulas: what it computes, then the numbers and the verdict. */
+function liveCheck(label: string, ...parts: HTMLElement[]): HTMLElement {
+  return h('div', { class: 'er-check' }, h('p', { class: 'er-formula-label' }, label), ...parts);
+}
+
 /** A quoted sentence of the paper (or its correction), with some words marked as boxed. */
 function quote(label: string, parts: readonly (string | { readonly mark: string })[], key?: string): HTMLElement {
   const body = h('p', { class: 'er-quote' }, ...parts.map((x) => (typeof x === 'string' ? x : h('span', { class: 'er-mark' }, x.mark))));
@@ -138,14 +166,13 @@ function matrixCard(spec: MatrixSpec): Card {
   correctSym.set(`${spec.name}:\\ ${texGrid(spec.correct, spec.mask)}`);
   const printedNumBox = labelled('Printed, with your numbers', printedNum, 'printed');
   const correctNumBox = labelled('Corrected, with your numbers', correctNum, 'correct');
-  const element = h(
-    'article',
-    { class: 'er-card', 'data-item': spec.id, 'aria-labelledby': `er-${spec.id}-title` },
-    h('h3', { class: 'er-title', id: `er-${spec.id}-title` }, spec.title),
-    h('p', { class: 'er-what' }, spec.what, ' Boxed: ', whereWords(spec.mask), '.'),
-    h('div', { class: 'er-pair er-pair--stack' }, labelled('Printed', printedSym), labelled('Corrected', correctSym)),
-    h('div', { class: 'er-pair' }, printedNumBox, correctNumBox),
-    h('div', { class: 'er-check' }, h('p', { class: 'er-formula-label' }, 'Live check: both applied to your v'), check.element, verdict),
+  const element = cardShell(
+    spec.id,
+    spec.title,
+    [spec.what, ' Boxed: ', whereWords(spec.mask), '.'],
+    printedAndCorrected(labelled('Printed', printedSym), labelled('Corrected', correctSym), true),
+    printedAndCorrected(printedNumBox, correctNumBox),
+    liveCheck('Live check: both applied to your v', check.element, verdict),
     spec.note ? h('p', { class: 'er-note' }, spec.note) : null,
   );
   const key = spec.id;
@@ -163,9 +190,7 @@ function matrixCard(spec: MatrixSpec): Card {
       printedNumBox.dataset.values = printed.join(',');
       correctNumBox.dataset.values = correct.join(',');
       check.set(`\\text{printed: } ${texVec(pv)} \\qquad \\text{corrected: } ${texVec(cv)}`);
-      const v = matrixVerdict(key, p, o, whereWords(mask));
-      showVerdict(verdict, v);
-      element.dataset.fails = String(v.fails);
+      judge(element, verdict, matrixVerdict(key, p, o, whereWords(mask)));
     },
   };
 }
@@ -178,26 +203,19 @@ function term3Card(): Card {
   const M = '\\begin{bmatrix} 0 & -2q_0q_3 & 2q_0q_2 \\\\ 2q_0q_3 & 0 & -2q_0q_1 \\\\ -2q_0q_2 & 2q_0q_1 & 0 \\end{bmatrix} v';
   printedSym.set(`\\boxed{2q_0^2\\,(\\vec v\\times\\vec q)} = ${M}`);
   correctSym.set(`\\boxed{2q_0\\,(\\vec q\\times\\vec v)} = ${M}`);
-  const element = h(
-    'article',
-    { class: 'er-card', 'data-item': 'term3', 'aria-labelledby': 'er-term3-title' },
-    h('h3', { class: 'er-title', id: 'er-term3-title' }, '§5: the label of the third matrix'),
-    h(
-      'p',
-      { class: 'er-what' },
-      'The entries of the third matrix are right, but its label is not: the matrix gives 2q₀(q⃗ × v), which is −2q₀(v × q⃗), the last term of eq. 11. The printed label 2q₀²(v × q⃗) has q₀ squared and the cross product the wrong way round. Boxed: the labels.',
-    ),
-    h('div', { class: 'er-pair' }, labelled('Printed', printedSym), labelled('Corrected', correctSym)),
-    h('div', { class: 'er-check' }, h('p', { class: 'er-formula-label' }, 'Live check: the label and the matrix on your v'), check.element, verdict),
+  const element = cardShell(
+    'term3',
+    '§5: the label of the third matrix',
+    'The entries of the third matrix are right, but its label is not: the matrix gives 2q₀(q⃗ × v), which is −2q₀(v × q⃗), the last term of eq. 11. The printed label 2q₀²(v × q⃗) has q₀ squared and the cross product the wrong way round. Boxed: the labels.',
+    printedAndCorrected(labelled('Printed', printedSym), labelled('Corrected', correctSym)),
+    liveCheck('Live check: the label and the matrix on your v', check.element, verdict),
   );
   return {
     id: 'term3',
     element,
     update(p, o) {
       check.set(`2q_0^2(\\vec v\\times\\vec q) = ${texVec(o.term3LabelV)} \\qquad \\text{matrix}\\cdot v = 2q_0(\\vec q\\times\\vec v) = ${texVec(o.term3MatrixV)}`);
-      const v = term3Verdict(p, o);
-      showVerdict(verdict, v);
-      element.dataset.fails = String(v.fails);
+      judge(element, verdict, term3Verdict(p, o));
     },
   };
 }
@@ -223,17 +241,12 @@ function table1Card(): Card {
   printed.set(
     `\\begin{aligned} &${head} \\\\ &${lengths} \\\\ &20^2+5^2+17^2 = \\boxed{${PRINTED_TWENTY_SQUARED}}+25+289 = \\boxed{${PRINTED_SUM}} \\\\ &3034 \\ne \\boxed{${PRINTED_SUM}} \\end{aligned}`,
   );
-  const element = h(
-    'article',
-    { class: 'er-card', 'data-item': 'table1', 'aria-labelledby': 'er-table1-title' },
-    h('h3', { class: 'er-title', id: 'er-table1-title' }, 'Table 1 (§2): the arithmetic'),
-    h(
-      'p',
-      { class: 'er-what' },
-      'The product −20 − 5i − 17j and 41 · 74 = 3034 are right, but 20² is printed as 200, so the sum of the squares comes out 514 instead of 714. The conclusion stands: 3034 ≠ 714. Boxed: the wrong numbers.',
-    ),
-    h('div', { class: 'er-pair er-pair--stack' }, labelled('Printed', printed), labelled('Corrected', corrected, 'paper-corrected')),
-    h('div', { class: 'er-check' }, h('p', { class: 'er-formula-label' }, 'Live check: your triplets'), mine.element, verdict),
+  const element = cardShell(
+    'table1',
+    'Table 1 (§2): the arithmetic',
+    'The product −20 − 5i − 17j and 41 · 74 = 3034 are right, but 20² is printed as 200, so the sum of the squares comes out 514 instead of 714. The conclusion stands: 3034 ≠ 714. Boxed: the wrong numbers.',
+    printedAndCorrected(labelled('Printed', printed), labelled('Corrected', corrected, 'paper-corrected'), true),
+    liveCheck('Live check: your triplets', mine.element, verdict),
   );
   return {
     id: 'table1',
@@ -270,23 +283,16 @@ function closureCard(): Card {
   const check = texSlot(true);
   const always = texSlot(true);
   const verdict = verdictLine();
-  const element = h(
-    'article',
-    { class: 'er-card', 'data-item': 'closure', 'aria-labelledby': 'er-closure-title' },
-    h('h3', { class: 'er-title', id: 'er-closure-title' }, '§3: “closed under multiplication”'),
-    h(
-      'p',
-      { class: 'er-what' },
-      'The paper says that the quaternions that are not pure (whose real part is not 0) are closed under multiplication. They are not: (1 + i)(1 + i) = 1 + 2i + i² = 2i, which is pure. The argument needs only that a product with a pure quaternion is in general not pure, which the section shows. Boxed: the wrong words.',
-    ),
-    h(
-      'div',
-      { class: 'er-pair' },
+  const element = cardShell(
+    'closure',
+    '§3: “closed under multiplication”',
+    'The paper says that the quaternions that are not pure (whose real part is not 0) are closed under multiplication. They are not: (1 + i)(1 + i) = 1 + 2i + i² = 2i, which is pure. The argument needs only that a product with a pure quaternion is in general not pure, which the section shows. Boxed: the wrong words.',
+    printedAndCorrected(
       quote('Printed', ['“… the set of quaternions except pure quaternions … ', { mark: 'are closed under multiplication' }, '.”']),
       quote('Corrected', ['The quaternions that are not pure ', { mark: 'are not closed under multiplication' }, ': (1 + i)(1 + i) = 2i is pure.']),
     ),
     h('div', { class: 'er-formula', 'data-role': 'always' }, h('p', { class: 'er-formula-label' }, 'For any numbers'), always.element),
-    h('div', { class: 'er-check' }, h('p', { class: 'er-formula-label' }, 'Live check: your Q times itself'), check.element, verdict),
+    liveCheck('Live check: your Q times itself', check.element, verdict),
   );
   return {
     id: 'closure',
@@ -296,9 +302,7 @@ function closureCard(): Card {
       check.set(
         `\\begin{aligned} Q &= \\cos\\tfrac{\\beta}{2} + \\hat u\\sin\\tfrac{\\beta}{2} = ${texQuat(o.q)} \\\\ Q\\cdot Q &= ${texQuat(o.closureSquare)} = \\cos\\beta + \\hat u\\sin\\beta \\end{aligned}`,
       );
-      const v = closureVerdict(p, o);
-      showVerdict(verdict, v);
-      element.dataset.fails = String(v.fails);
+      judge(element, verdict, closureVerdict(p, o));
     },
   };
 }
@@ -316,20 +320,13 @@ function tripleCard(): Card {
     `\\begin{aligned} (${P}\\times ${Qv})\\cdot ${Rv} &= \\boxed{${swap}} \\\\ -q_0(${Qv}\\cdot ${P}) - q_0(${P}\\cdot ${Rv}) &= -q_0(${Qv} \\boxed{${sign}} ${Rv})\\cdot ${P} \\\\ \\text{real part of } Q\\,${P}\\,R &= ${last} \\end{aligned}`;
   printed.set(steps(`(${P}\\times ${Rv})\\cdot ${Qv}`, '-', `-q_0(${Qv} - ${Rv})\\cdot ${P} + (${P}\\times ${Rv})\\cdot ${Qv}`));
   corrected.set(steps(`-(${P}\\times ${Rv})\\cdot ${Qv}`, '+', `-q_0(${Qv} + ${Rv})\\cdot ${P} - (${P}\\times ${Rv})\\cdot ${Qv}`));
-  const element = h(
-    'article',
-    { class: 'er-card', 'data-item': 'triple', 'aria-labelledby': 'er-triple-title' },
-    h('h3', { class: 'er-title', id: 'er-triple-title' }, '§3: the real part of Q p⃗ R'),
-    h(
-      'p',
-      { class: 'er-what' },
-      'Two sign slips, with R = r₀ + r⃗ and the paper’s step r₀ = q₀. By the scalar triple product, (p⃗ × q⃗)·r⃗ = −(p⃗ × r⃗)·q⃗: the paper drops the minus. And −q₀(q⃗·p⃗) − q₀(p⃗·r⃗) is −q₀(q⃗ + r⃗)·p⃗: the paper writes q⃗ − r⃗. The conclusion R = Q* is right: with r⃗ = −q⃗ the corrected real part is 0 for every p⃗. It does not follow from the printed line, which is 0 for every p⃗ at r⃗ = q⃗ instead. Boxed: the slips.',
-    ),
-    h('div', { class: 'er-pair er-pair--stack' }, labelled('Printed', printed), labelled('Corrected', corrected)),
-    h(
-      'div',
-      { class: 'er-check' },
-      h('p', { class: 'er-formula-label' }, 'Live check: p⃗ = v, q⃗ = the vector part of your Q, and r⃗ = w = Q v Q*, the turned v (out of the plane of p⃗ and q⃗ unless β is a multiple of 180° or v is 0 or along û)'),
+  const element = cardShell(
+    'triple',
+    '§3: the real part of Q p⃗ R',
+    'Two sign slips, with R = r₀ + r⃗ and the paper’s step r₀ = q₀. By the scalar triple product, (p⃗ × q⃗)·r⃗ = −(p⃗ × r⃗)·q⃗: the paper drops the minus. And −q₀(q⃗·p⃗) − q₀(p⃗·r⃗) is −q₀(q⃗ + r⃗)·p⃗: the paper writes q⃗ − r⃗. The conclusion R = Q* is right: with r⃗ = −q⃗ the corrected real part is 0 for every p⃗. It does not follow from the printed line, which is 0 for every p⃗ at r⃗ = q⃗ instead. Boxed: the slips.',
+    printedAndCorrected(labelled('Printed', printed), labelled('Corrected', corrected), true),
+    liveCheck(
+      'Live check: p⃗ = v, q⃗ = the vector part of your Q, and r⃗ = w = Q v Q*, the turned v (out of the plane of p⃗ and q⃗ unless β is a multiple of 180° or v is 0 or along û)',
       numbers.element,
       check.element,
       verdict,
@@ -343,9 +340,7 @@ function tripleCard(): Card {
       check.set(
         `\\begin{aligned} (${P}\\times ${Qv})\\cdot ${Rv} &= ${texNum(o.triplePQR)}, & (${P}\\times ${Rv})\\cdot ${Qv} &= ${texNum(o.triplePRQ)} \\\\ -q_0(${Qv}\\cdot ${P}) - q_0(${P}\\cdot ${Rv}) &= ${texNum(o.tripleUngrouped)}, & -q_0(${Qv} - ${Rv})\\cdot ${P} &= ${texNum(o.tripleGroupedPrinted)} \\\\ \\text{real part of } Q\\,${P}\\,R &= ${texNum(o.tripleReal)}, & \\text{printed line} &= ${texNum(o.triplePrintedLine)} \\\\ \\text{real part of } Q\\,${P}\\,Q^{*} &= ${texNum(o.tripleRealAtConjugate)}, & \\text{printed line at } ${Rv} = -${Qv} &= ${texNum(o.triplePrintedLineAtConjugate)} \\end{aligned}`,
       );
-      const v = tripleVerdict(p, o);
-      showVerdict(verdict, v);
-      element.dataset.fails = String(v.fails);
+      judge(element, verdict, tripleVerdict(p, o));
     },
   };
 }
@@ -363,17 +358,12 @@ function exampleCard(): Card {
   corrected.set(
     `\\begin{aligned} &= ${SQ}${a} + ${det(`-${SQ}`)} \\\\ &= \\tfrac12 j + \\tfrac12 k - \\tfrac12 j + \\tfrac12 k \\\\ &= k \\end{aligned}`,
   );
-  const element = h(
-    'article',
-    { class: 'er-card', 'data-item': 'example', 'aria-labelledby': 'er-example-title' },
-    h('h3', { class: 'er-title', id: 'er-example-title' }, '§4: the worked example Q j Q*'),
-    h(
-      'p',
-      { class: 'er-what' },
-      'The example turns j by 90° about i with Q = cos 45° + i sin 45° = √2/2 + (√2/2) i. After Q j = (√2/2) j + (√2/2) k comes the factor Q* = √2/2 − (√2/2) i: its scalar √2/2 times Q j is ½ j + ½ k, and the cross product takes −(√2/2) i. The paper writes the first as (√2/2) j + (√2/2) k, √2 times too large, and the cross product with +(√2/2) i; the next line has the cross product’s right signs but again √2/2 where ½ is meant. Read literally that line is √2 k; the result k is right. These are the paper’s fixed numbers, not yours. Boxed: the slips.',
-    ),
-    h('div', { class: 'er-pair' }, labelled('Printed', printed), labelled('Corrected', corrected)),
-    h('div', { class: 'er-check' }, h('p', { class: 'er-formula-label' }, 'Computed (the same for any settings)'), check.element, verdict),
+  const element = cardShell(
+    'example',
+    '§4: the worked example Q j Q*',
+    'The example turns j by 90° about i with Q = cos 45° + i sin 45° = √2/2 + (√2/2) i. After Q j = (√2/2) j + (√2/2) k comes the factor Q* = √2/2 − (√2/2) i: its scalar √2/2 times Q j is ½ j + ½ k, and the cross product takes −(√2/2) i. The paper writes the first as (√2/2) j + (√2/2) k, √2 times too large, and the cross product with +(√2/2) i; the next line has the cross product’s right signs but again √2/2 where ½ is meant. Read literally that line is √2 k; the result k is right. These are the paper’s fixed numbers, not yours. Boxed: the slips.',
+    printedAndCorrected(labelled('Printed', printed), labelled('Corrected', corrected)),
+    liveCheck('Computed (the same for any settings)', check.element, verdict),
   );
   return {
     id: 'example',
@@ -382,25 +372,17 @@ function exampleCard(): Card {
       check.set(
         `\\begin{aligned} Q &= ${texQuat(o.exampleQ)}, \\quad Q\\,j = ${texQuat(o.exampleQv)} \\\\ \\text{printed determinant, with } +${SQ}\\,i &= ${texVec(o.examplePrintedCross)} \\\\ \\text{printed line, read literally} &= ${texVec(o.examplePrintedScaled)} + ${texVec(o.examplePrintedCrossTerm)} = ${texVec(o.examplePrintedSum)} \\\\ \\text{corrected line} &= ${texVec(o.exampleScaled)} + ${texVec(o.exampleCross)} = ${texVec(o.exampleSum)} \\\\ Q\\,j\\,Q^{*} &= ${texQuat(o.exampleProduct)} \\end{aligned}`,
       );
-      showVerdict(verdict, { fails: true, text: exampleVerdict(o) });
-      element.dataset.fails = 'true';
+      judge(element, verdict, { fails: true, text: exampleVerdict(o) });
     },
   };
 }
 
 function table3Card(): Card {
-  const element = h(
-    'article',
-    { class: 'er-card', 'data-item': 'table3', 'aria-labelledby': 'er-table3-title' },
-    h('h3', { class: 'er-title', id: 'er-table3-title' }, '§6: “the Simulation Algorithm of Table 1”'),
-    h(
-      'p',
-      { class: 'er-what' },
-      '§6 sends the reader to Table 1 for the simulation algorithm. The algorithm is Table 3 (“Algorithm to simulate quaternion”); Table 1 is Hamilton’s triplets, in §2. A slip in the text: there is nothing to compute. Boxed: the table number.',
-    ),
-    h(
-      'div',
-      { class: 'er-pair' },
+  const element = cardShell(
+    'table3',
+    '§6: “the Simulation Algorithm of Table 1”',
+    '§6 sends the reader to Table 1 for the simulation algorithm. The algorithm is Table 3 (“Algorithm to simulate quaternion”); Table 1 is Hamilton’s triplets, in §2. A slip in the text: there is nothing to compute. Boxed: the table number.',
+    printedAndCorrected(
       quote('Printed', ['“To Use Quaternion in a program, the Simulation Algorithm of ', { mark: 'Table 1' }, ' can be used.”']),
       quote('Corrected', ['To use quaternions in a program, the simulation algorithm of ', { mark: 'Table 3' }, ' can be used.']),
     ),
