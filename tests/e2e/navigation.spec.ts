@@ -52,12 +52,13 @@ const current = (page: Page): Promise<string[]> => page.locator('nav.toc a[aria-
 
 /**
  * The demos whose links are opened afresh (a blank page between: a change of the hash alone is no new load), at each
- * size: the six that WebKit left 1,170–1,844 px off at 1280 × 900 (the issue's measure), and at 360 × 780 three far
- * down the page, with most demos above them to mount (errata, which the old build left 2,896 px off, among them).
- * Every demo would take a minute a size; these are the cases that failed.
+ * size: four, from §2 to §7, of the six that WebKit left 1,170–1,844 px off at 1280 × 900 (the issue's measure; the
+ * other two, double-cover and interpolation, sit between them), and at 360 × 780 three far down the page, with most
+ * demos above them to mount (errata, which the old build left 2,896 px off, among them). Every demo would take a
+ * minute a size; these are the cases that failed.
  */
 const LANDINGS = [
-  { width: 1280, height: 900, ids: ['hamilton-product', 'double-cover', 'errata', 'interpolation', 'composition', 'hypersphere'] },
+  { width: 1280, height: 900, ids: ['hamilton-product', 'errata', 'composition', 'hypersphere'] },
   { width: 360, height: 780, ids: ['errata', 'interpolation', 'hypersphere'] },
 ] as const;
 

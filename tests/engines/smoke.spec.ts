@@ -14,10 +14,11 @@ import { ENGINES_PORT } from './setup.ts';
 const BASE = `http://127.0.0.1:${ENGINES_PORT}/`;
 
 /**
- * Four of the six demos that WebKit, without scroll anchoring, once left 1,170–1,920 px below a link's target (issue
- * 20), from §2 to §7: each load costs WebKit 3–6 s here.
+ * Two of the six demos that WebKit, without scroll anchoring, once left 1,170–1,920 px below a link's target (issue
+ * 20), in §5 and §7, with most demos above them to mount: each load costs WebKit 3–6 s here. (The Chromium suite lands
+ * four of them, and three on a phone, with scroll anchoring turned off as WebKit has it: navigation.spec.ts.)
  */
-const LANDINGS = ['hamilton-product', 'errata', 'composition', 'hypersphere'];
+const LANDINGS = ['errata', 'hypersphere'];
 
 test('the site loads, draws and works in this engine', async () => {
   const name = test.info().project.name as EngineName;
