@@ -3,7 +3,7 @@
 // reaches and changes a demo; canvases have text alternatives; phones get no sideways scroll,
 // 44-pixel controls, equations that scroll in their own box, and a swipe over a demo scrolls.
 import type { Page } from '@playwright/test';
-import { axe, DEMO_IDS, expect, expectInsideSections, installFormulaCheck, mountAll, settle, strictPolicy, test, waitForPane } from './fixtures/index.ts';
+import { axe, DEMO_IDS, expect, expectInsideSections, installFormulaCheck, mountAll, settle, strictPolicy, test, waitForLayout, waitForPane } from './fixtures/index.ts';
 
 /** axe on the page as it is, in the light scheme, and its colours again in the dark one. */
 async function axeBothSchemes(page: Page, what: string): Promise<void> {
@@ -87,8 +87,7 @@ test.describe('on a phone, with a strict CSP and reduced motion', () => {
       }
       for (const id of ids) {
         await page.goto(`${policy.base}embed.html?demo=${id}`);
-        await expect(page.locator('.demo--mounted')).toBeVisible();
-        await page.waitForTimeout(200);
+        await waitForLayout(page);
         await expectPhoneLayout(page, `embed.html?demo=${id}`);
         // axe on the first embed page of each half: the page around a demo is the same for every demo, and every
         // demo's own markup is checked in both schemes in the article (budgets.spec.ts); 3 s a page saved, 14 in all.

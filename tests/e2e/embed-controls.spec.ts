@@ -6,7 +6,7 @@
 // top of the frame and in ready's notices, every control kept. Then every demo's compact page, one after another in
 // one page: controls=none within 720 × 560, and for the tightest demos their two tallest controls within 720 × 760.
 import type { Frame, Page } from '@playwright/test';
-import { decodePng, DEMO_IDS, expect, MESSAGE_LOG_SCRIPT, PREFIX, received, subfolderBase, test } from './fixtures/index.ts';
+import { decodePng, DEMO_IDS, expect, MESSAGE_LOG_SCRIPT, PREFIX, received, subfolderBase, test, waitForLayout } from './fixtures/index.ts';
 
 const FRAMES = [
   { id: 'none', controls: 'none', height: 560 },
@@ -97,12 +97,12 @@ test('controls=: none, a list and a bad value, from a course page on another ori
   expect(await bad.locator('.demo-controls > [data-param]').count()).toBe(5);
 });
 
-/** Opens a demo's compact embed page in `page` and waits for its layout: compact, and the view's panes in (the view's
- * code comes after the mount) or no view at all (errata). The picture need not be drawn: it takes no room. */
+/** Opens a demo's compact embed page in `page` and waits for its layout (compact, and whole). */
 async function openCompact(page: Page, id: string, controls: string, height: number): Promise<void> {
   await page.setViewportSize({ width: 720, height });
   await page.goto(`embed.html?demo=${id}&controls=${controls}`);
-  await page.locator('figure.demo.demo--compact .demo-panes .pane, figure.demo.demo--compact .demo-view[hidden]').first().waitFor({ state: 'attached' });
+  await page.locator('figure.demo.demo--compact').waitFor({ state: 'attached' });
+  await waitForLayout(page);
 }
 
 /** How far the page's content reaches down (the embed page's root's bottom: the document is never shorter than the
