@@ -127,7 +127,10 @@ test.describe('the table of contents', () => {
     expect(navBox!.y).toBeGreaterThanOrEqual(0);
     await expect(nav.getByRole('link', { name: 'Why the half angle?' })).toBeVisible();
     await expect(nav.getByRole('link', { name: 'Notation' })).toBeHidden();
-    // Reading on: a subsection's heading past the reading line marks its entry; further down, the next section's.
+    // Reading on: a subsection's heading past the reading line marks its entry; further down, the next section's. (Once
+    // the demos and questions near §4 are in: one still mounting above the heading would push it down, under load,
+    // after the scroll.)
+    await page.waitForFunction(() => !document.querySelector('figure.demo[aria-busy], section.questions[data-mount-started][aria-busy]'));
     await page.locator('#s4-why-the-half-angle').evaluate((h) => window.scrollBy(0, h.getBoundingClientRect().top - 100));
     await expect.poll(() => current(page)).toEqual(['Why the half angle?']);
     await page.locator('#s5').evaluate((s) => window.scrollBy(0, s.getBoundingClientRect().top - 250));
