@@ -4,7 +4,7 @@
 // two controls alone, the reader's angle followed by the words, the presets that set another parameter hidden,
 // Reset values changing only what the reader may change, the host still setting v); and a bad value said at the
 // top of the frame and in ready's notices, every control kept. Then every demo's compact page, one after another in
-// one page: controls=none within 720 × 560, and for the tightest demos their two tallest controls within 720 × 760.
+// one page: controls=none within 720 × 560 and its two tallest controls within 720 × 760.
 import type { Frame, Page } from '@playwright/test';
 import { decodePng, DEMO_IDS, expect, MESSAGE_LOG_SCRIPT, PREFIX, received, subfolderBase, test, waitForLayout } from './fixtures/index.ts';
 
@@ -125,15 +125,9 @@ function tallestTwo(page: Page): Promise<string[]> {
   });
 }
 
-/**
- * The demos whose tallest pair of controls came within 30 px of 760 when every pair of every demo was measured (the
- * others' tallest were 556–688 px): their two tallest are opened too. A page load each costs about a second here, and
- * all sixteen demos twice took half a minute.
- */
-const TIGHTEST_PAIRS = ['axis-angle-matrix', 'conjugate-norm-inverse', 'interpolation', 'circle-simulation', 'color-rotation'];
-
+// What the instructors' page says of every demo (src/article/instructors-guide.html): it fits these frames with no
+// control or any two, the tallest two being the case that needs the most room.
 test('every demo compact: controls=none within 720 × 560, the two tallest controls within 720 × 760, nothing sideways', async ({ page }) => {
-  expect(TIGHTEST_PAIRS.every((id) => DEMO_IDS.includes(id))).toBe(true);
   const over: string[] = [];
   const check = async (what: string, height: number): Promise<void> => {
     const { bottom, width } = await extent(page);
@@ -142,7 +136,6 @@ test('every demo compact: controls=none within 720 × 560, the two tallest contr
   for (const id of DEMO_IDS) {
     await openCompact(page, id, 'none', 560);
     await check(`${id} none`, 560);
-    if (!TIGHTEST_PAIRS.includes(id)) continue;
     const pair = (await tallestTwo(page)).join(',');
     await openCompact(page, id, pair, 760);
     await check(`${id} ${pair}`, 760);
