@@ -112,9 +112,6 @@ function watch(): void {
 // moved, until the page has been still for a while, or the reader scrolls (their scroll wins).
 const HOLD_QUIET_MS = 1200;
 const HOLD_MAX_MS = 12_000;
-/** What is still being filled in: a demo mounting, or a block of questions that has started (one not yet started is
- * busy from the start, in the HTML). */
-const MOUNTING = 'figure.demo[aria-busy], section.questions[data-mount-started][aria-busy]';
 /** The reader's own scrolling; a scroll the page did not cause ends a hold too (see hold). */
 const READER_INPUT = ['wheel', 'touchstart', 'keydown', 'pointerdown'] as const;
 let endHold: (() => void) | null = null;
@@ -157,9 +154,7 @@ function hold(target: HTMLElement): void {
       still = now;
     }
     y = scrollY;
-    // A demo or a block of questions still being filled will grow: on a busy machine the next one may start more
-    // than a quiet spell after the last one ended, so the quiet spell counts only while none is.
-    const busy = document.querySelector(MOUNTING) !== null;
+    const busy = document.querySelector('figure.demo[aria-busy]') !== null;
     if ((!busy && now - still > HOLD_QUIET_MS) || now - start > HOLD_MAX_MS) return end();
     frame = requestAnimationFrame(check);
   };
