@@ -112,6 +112,9 @@ function watch(): void {
 // moved, until the page has been still for a while, or the reader scrolls (their scroll wins).
 const HOLD_QUIET_MS = 1200;
 const HOLD_MAX_MS = 12_000;
+/** What is still being filled in: a demo mounting, or a block of questions that has started (one not yet started is
+ * busy from the start, in the HTML). */
+const MOUNTING = 'figure.demo[aria-busy], section.questions[data-mount-started][aria-busy]';
 /** The reader's own scrolling; a scroll the page did not cause ends a hold too (see hold). */
 const READER_INPUT = ['wheel', 'touchstart', 'keydown', 'pointerdown'] as const;
 let endHold: (() => void) | null = null;
@@ -138,6 +141,8 @@ function hold(target: HTMLElement): void {
   const start = performance.now();
   let still = start;
   let y = scrollY;
+  // Where the target is in the document: it moves when something above it grows or shrinks.
+  let at = offset() + y;
   let frame = 0;
   const end = (): void => {
     cancelAnimationFrame(frame);
@@ -147,14 +152,19 @@ function hold(target: HTMLElement): void {
   const check = (now: number): void => {
     const off = offset();
     const atBottom = scrollY + innerHeight >= document.documentElement.scrollHeight - 1;
-    // The page scrolled, and not with the target (scroll anchoring would have kept it): someone else scrolled.
-    if (scrollY !== y && Math.abs(off) > 1) return end();
+    // The window scrolled while the target stayed where it was in the document: someone else scrolled (a scrollbar,
+    // a script). When the target moved too, the scroll was the browser's anchoring, which may have kept another element
+    // in place, or fallen short when a slow frame brought several changes at once: held on.
+    if (scrollY !== y && Math.abs(off) > 1 && Math.abs(off + scrollY - at) < 1) return end();
     if (Math.abs(off) > 1 && !(off > 0 && atBottom)) {
       window.scrollTo(scrollX, scrollY + off);
       still = now;
     }
     y = scrollY;
-    const busy = document.querySelector('figure.demo[aria-busy]') !== null;
+    at = offset() + y;
+    // A demo or a block of questions still being filled will grow: on a busy machine the next one may start more
+    // than a quiet spell after the last one ended, so the quiet spell counts only while none is.
+    const busy = document.querySelector(MOUNTING) !== null;
     if ((!busy && now - still > HOLD_QUIET_MS) || now - start > HOLD_MAX_MS) return end();
     frame = requestAnimationFrame(check);
   };
