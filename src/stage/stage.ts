@@ -132,32 +132,74 @@ function createRenderer(canvas: HTMLCanvasElement, context: WebGL2RenderingConte
   return renderer;
 }
 
-const canvasSize = new Vector2();
-
-/** Sizes the canvas to the viewport (or to the element in full screen, where it stays put) and moves it to where
- * the page has scrolled; gives that size. */
-function fitCanvas(renderer: WebGLRenderer, canvas: HTMLCanvasElement): { width: number; height: number } {
-  const full = document.fullscreenElement;
-  const width = full ? full.clientWidth : document.documentElement.clientWidth;
-  const height = full ? full.clientHeight : window.innerHeight;
-  renderer.getSize(canvasSize);
-  if (canvasSize.x !== width || canvasSize.y !== height) renderer.setSize(width, height, true);
-  canvas.style.transform = full ? 'none' : `translate(${window.scrollX}px, ${window.scrollY}px)`;
-  return { width, height };
+/** A pane to draw this frame: its element's rectangle and its picture's box in it. */
+interface Placed {
+  readonly p: MountedPane;
+  readonly rect: DOMRect;
+  readonly picture: PictureBox;
 }
 
-/** Draws one pane into its element's rectangle of the canvas, if it is on screen (a viewport `width` × `height`)
- * and not empty; says whether it drew. */
-function drawPane(renderer: WebGLRenderer, p: MountedPane, width: number, height: number): boolean {
-  // In full screen, the panes of the page behind are not seen: they might lie under the screen's.
-  if (!p.visible || !(document.fullscreenElement?.contains(p.element) ?? true)) return false;
-  const rect = p.element.getBoundingClientRect();
-  if (rect.bottom <= 0 || rect.top >= height || rect.right <= 0 || rect.left >= width) return false;
-  const picture = pictureOf(p.element, rect);
-  if (picture.width < 1 || picture.height < 1) return false;
-  renderPane(renderer, p, rect.left, height - rect.bottom, picture);
-  p.draws++;
-  return true;
+/** The panes to draw this frame: shown, on screen (a viewport `width` × `height`, CSS pixels) and not empty. */
+function placePanes(panes: Iterable<MountedPane>, width: number, height: number): Placed[] {
+  const placed: Placed[] = [];
+  for (const p of panes) {
+    // In full screen, the panes of the page behind are not seen: they might lie under the screen's.
+    if (!p.visible || !(document.fullscreenElement?.contains(p.element) ?? true)) continue;
+    const rect = p.element.getBoundingClientRect();
+    if (rect.bottom <= 0 || rect.top >= height || rect.right <= 0 || rect.left >= width) continue;
+    const picture = pictureOf(p.element, rect);
+    if (picture.width >= 1 && picture.height >= 1) placed.push({ p, rect, picture });
+  }
+  return placed;
+}
+
+/** The canvas's size grows and shrinks in steps of this many CSS pixels, so that a scroll mostly moves it. */
+const CANVAS_STEP = 128;
+const canvasSize = new Vector2();
+
+/** The window's size in CSS pixels without its scrollbar, or the element's in full screen. */
+function viewportSize(): { width: number; height: number } {
+  const full = document.fullscreenElement;
+  return full ? { width: full.clientWidth, height: full.clientHeight } : { width: document.documentElement.clientWidth, height: window.innerHeight };
+}
+
+/** One side of the canvas, for a `need` of CSS pixels within a viewport's `most`: `need` rounded up to a step, or the
+ * side it `has` while that holds `need` with at most one step more to spare. */
+function canvasSide(has: number, need: number, most: number): number {
+  const fit = Math.min(most, Math.ceil(need / CANVAS_STEP) * CANVAS_STEP);
+  return has >= need && has <= fit + CANVAS_STEP && has <= most ? has : fit;
+}
+
+/**
+ * Sizes and places the canvas over the pictures `placed` (viewport `width` × `height`) and gives its top left corner
+ * (CSS pixels from the viewport's). Only that part of the window: each frame every pixel of the canvas is cleared,
+ * resolved from its samples and laid over the page, whether a pane is drawn there or not, and in software (or on a
+ * phone's GPU) that costs in proportion to its area (docs/performance.md). It moves with the page's scroll (the layer it
+ * is in scrolls with the page), or stays put in full screen; with nothing to draw it is hidden.
+ */
+function fitCanvas(renderer: WebGLRenderer, canvas: HTMLCanvasElement, placed: readonly Placed[], width: number, height: number): { left: number; top: number } {
+  canvas.style.visibility = placed.length === 0 ? 'hidden' : '';
+  if (placed.length === 0) return { left: 0, top: 0 };
+  let left = width;
+  let top = height;
+  let right = 0;
+  let bottom = 0;
+  for (const { rect, picture } of placed) {
+    left = Math.min(left, rect.left);
+    top = Math.min(top, rect.bottom - picture.height);
+    right = Math.max(right, rect.right);
+    bottom = Math.max(bottom, rect.bottom);
+  }
+  left = Math.max(0, Math.floor(left));
+  top = Math.max(0, Math.floor(top));
+  renderer.getSize(canvasSize);
+  const w = canvasSide(canvasSize.x, Math.min(width, Math.ceil(right)) - left, width);
+  const h = canvasSide(canvasSize.y, Math.min(height, Math.ceil(bottom)) - top, height);
+  if (w !== canvasSize.x || h !== canvasSize.y) renderer.setSize(Math.max(1, w), Math.max(1, h), true);
+  const x = left + (document.fullscreenElement ? 0 : window.scrollX);
+  const y = top + (document.fullscreenElement ? 0 : window.scrollY);
+  canvas.style.transform = `translate(${x}px, ${y}px)`;
+  return { left, top };
 }
 
 /** Renders a pane's scene into a rectangle of the canvas the size of its picture, `left` and `bottom` from the
@@ -174,8 +216,8 @@ function renderPane(renderer: WebGLRenderer, p: MountedPane, left: number, botto
   renderer.render(scene, camera);
 }
 
-/** Draws each mounted pane, on screen or not, into the canvas's bottom left corner and hands that corner to `take`
- * before drawing the next (for printing: print-pictures.ts). A picture larger than the canvas is skipped. */
+/** Draws each pane, on screen or not, into the canvas's bottom left corner and hands that corner to `take` before
+ * drawing the next (drawEachAlone sizes the canvas for them first). A picture larger than the canvas is skipped. */
 function drawEachPane(renderer: WebGLRenderer, panes: Iterable<MountedPane>, take: (picture: PanePicture) => void): void {
   const canvas = renderer.domElement;
   const ratio = renderer.getPixelRatio();
@@ -192,13 +234,14 @@ function drawEachPane(renderer: WebGLRenderer, panes: Iterable<MountedPane>, tak
 }
 
 /**
- * Draws the panes again larger, as drawEachPane does (into the canvas's corner, handing each picture to `take`), with
+ * Draws the panes one by one, as drawEachPane does (into the canvas's corner, handing each picture to `take`), with
  * the renderer's pixel ratio `scale` times its own: the labels are laid out for that ratio, so the picture is the
- * screen's, enlarged. The drawing buffer is made just large enough for the largest picture meanwhile (not the
- * viewport's size times `scale`), then set back to the viewport: the caller draws the page's frame again before
- * the browser shows the canvas. A buffer the GPU gives smaller than asked draws nothing.
+ * screen's, enlarged (or as on screen, at 1: for printing). The drawing buffer is made just large enough for the
+ * largest picture meanwhile (the canvas is only as large as the panes on screen need), then set back: the caller
+ * draws the page's frame again before the browser shows the canvas. A buffer the GPU gives smaller than asked draws
+ * nothing.
  */
-function drawEachLarger(renderer: WebGLRenderer, panes: readonly MountedPane[], scale: number, take: (picture: PanePicture) => void): void {
+function drawEachAlone(renderer: WebGLRenderer, panes: readonly MountedPane[], scale: number, take: (picture: PanePicture) => void): void {
   const size = renderer.getSize(new Vector2());
   const ratio = renderer.getPixelRatio();
   let width = 1;
@@ -325,12 +368,20 @@ function createStage(): Stage | null {
   function drawFrame(): void {
     frameRequested = false;
     if (contextLost || held) return;
-    const { width, height } = fitCanvas(renderer, canvas);
+    const { width, height } = viewportSize();
+    const placed = placePanes(panes.byKey.values(), width, height);
+    const origin = fitCanvas(renderer, canvas, placed, width, height);
+    frames++;
+    if (placed.length === 0) return;
     renderer.setScissorTest(false);
     renderer.clear();
     renderer.setScissorTest(true);
-    frames++;
-    for (const p of panes.byKey.values()) if (drawPane(renderer, p, width, height)) drawCalls += renderer.info.render.calls;
+    const canvasHeight = renderer.getSize(canvasSize).y;
+    for (const { p, rect, picture } of placed) {
+      renderPane(renderer, p, rect.left - origin.left, canvasHeight - (rect.bottom - origin.top), picture);
+      p.draws++;
+      drawCalls += renderer.info.render.calls;
+    }
   }
 
   const onScroll = (): void => {
@@ -356,7 +407,7 @@ function createStage(): Stage | null {
       if (contextLost) return [];
       const chosen = elements.flatMap((element) => [...panes.byKey.values()].filter((p) => p.element === element));
       const copies: PaneCopy[] = [];
-      drawEachLarger(renderer, chosen, scale, (picture) => copies.push({ element: picture.element, canvas: pictureCanvas(picture), density: renderer.getPixelRatio(), top: picture.top }));
+      drawEachAlone(renderer, chosen, scale, (picture) => copies.push({ element: picture.element, canvas: pictureCanvas(picture), density: renderer.getPixelRatio(), top: picture.top }));
       drawFrame();
       return copies;
     },
@@ -381,7 +432,7 @@ function createStage(): Stage | null {
   });
   printPictures((take) => {
     if (contextLost) return;
-    drawEachPane(renderer, panes.byKey.values(), take);
+    drawEachAlone(renderer, [...panes.byKey.values()], 1, take);
     // The corner drawn into is on screen: the page's own frame goes back before the browser shows it.
     drawFrame();
   });
