@@ -4,6 +4,7 @@
 // and exposes a small test hook (window.__quaternionExplainer, see README "Test hook").
 import { Vector2, Vector3, WebGLRenderer } from 'three';
 import type { Vec3 } from '../math/index.ts';
+import { stageContext } from './context.ts';
 import { OrbitRig } from './orbit.ts';
 import { fitCamera, pictureBox, type PictureBox } from './pane-fit.ts';
 import { layoutLabels, type ScreenBox } from './primitives/label-placement.ts';
@@ -81,24 +82,6 @@ export function getStage(): Stage | null {
   return stage;
 }
 
-function probeContext(canvas: HTMLCanvasElement): WebGL2RenderingContext | null {
-  if (typeof WebGL2RenderingContext === 'undefined') return null;
-  try {
-    return canvas.getContext('webgl2', { antialias: true, alpha: true, premultipliedAlpha: true, powerPreference: 'low-power' });
-  } catch {
-    return null;
-  }
-}
-
-/** The page's one canvas, in a layer over the page that scrolls with it (see fitCanvas); not yet in the page. */
-function stageCanvas(): HTMLCanvasElement {
-  const canvas = document.createElement('canvas');
-  canvas.className = 'stage-canvas';
-  canvas.setAttribute('aria-hidden', 'true');
-  canvas.tabIndex = -1;
-  return canvas;
-}
-
 function mountLayer(canvas: HTMLCanvasElement): HTMLElement {
   const layer = document.createElement('div');
   layer.className = 'stage-layer';
@@ -125,7 +108,7 @@ function followFullscreen(layer: HTMLElement, requestFrame: () => void): void {
 }
 
 function createRenderer(canvas: HTMLCanvasElement, context: WebGL2RenderingContext): WebGLRenderer {
-  const renderer = new WebGLRenderer({ canvas, context, antialias: true, alpha: true });
+  const renderer = new WebGLRenderer({ canvas, context, antialias: context.getContextAttributes()?.antialias ?? false, alpha: true });
   renderer.setClearColor(0x000000, 0);
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
   renderer.info.autoReset = true;
@@ -342,9 +325,9 @@ function paneSet(requestFrame: () => void): PaneSet {
 }
 
 function createStage(): Stage | null {
-  const canvas = stageCanvas();
-  const context = probeContext(canvas);
-  if (!context) return null;
+  const given = stageContext();
+  if (!given) return null;
+  const { canvas, context } = given;
   const layer = mountLayer(canvas);
   const renderer = createRenderer(canvas, context);
   // Kept from the start: once the context is lost, getExtension() gives nothing.

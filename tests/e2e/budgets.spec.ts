@@ -77,9 +77,11 @@ test('the article scrolled through: weight within budget, one WebGL2 context, dr
   // On a laptop's screen the demos are wider than the text, and still inside their sections.
   await expectInsideSections(page, 'the article at 1280 px');
 
-  // One context for every demo, on one canvas that assistive technology does not see.
-  expect(await contexts(page)).toEqual({ webgl: 0, webgl2: 1 });
+  // One context for every demo, on one canvas that assistive technology does not see. (In software, as here, a first
+  // multisampled context was given back at once for one without samples: src/stage/context.ts.)
+  expect(await contexts(page)).toEqual({ webgl: 0, webgl2: 1, made: { webgl: 0, webgl2: 2 } });
   expect(await page.locator('canvas').count()).toBe(1);
+  expect(await page.locator('canvas').evaluate((c: HTMLCanvasElement) => c.getContext('webgl2')?.getContextAttributes()?.antialias)).toBe(false);
   await expect(page.locator('canvas')).toHaveAttribute('aria-hidden', 'true');
   const panes = await page.evaluate(() => window.__quaternionExplainer!.panes());
   expect(panes.length).toBeGreaterThan(0);
