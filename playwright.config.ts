@@ -25,7 +25,9 @@ export default defineConfig({
     viewport: { width: 1280, height: 900 },
     launchOptions: {
       executablePath: chromium?.path,
-      args: CHROMIUM_FLAGS,
+      // The page's own pixels rastered on the CPU, not through the software GPU, which draws only the WebGL view
+      // and the compositing then: the browser tests' CPU about 15% less, side by side (docs/performance.md).
+      args: [...CHROMIUM_FLAGS, '--disable-gpu-rasterization'],
     },
     // A failed test keeps a trace (actions, console, network) to read; DOM snapshots and screenshots of the 1.5 MB
     // article made the whole run a third slower (docs/performance.md), this costs about 4%.
