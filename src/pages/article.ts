@@ -15,9 +15,9 @@ const displayProblem = startDisplay(search);
 document.querySelector('.site-header')?.append(buildDisplayControls(displayProblem));
 
 /**
- * Marks a demo or a block of questions as growing until `filled` settles and two frames more have been laid out:
- * main.css keeps the browser's scroll anchoring off it meanwhile (it would keep the block's own top in place, and all
- * after it would move down by as much as it grew: 674 px under a block of questions across the window's top).
+ * Marks a block of questions as growing until `filled` settles and two frames more have been laid out: main.css keeps
+ * the browser's scroll anchoring off it meanwhile (it would keep the block's own top in place, and all after it would
+ * move down by as much as it grew: 674 px under a block across the window's top).
  */
 function growing(element: HTMLElement, filled: Promise<unknown>): void {
   element.dataset.growing = '';
@@ -30,7 +30,7 @@ function mount(figure: HTMLElement): void {
   figure.dataset.mountStarted = 'true';
   const id = figure.dataset.demo ?? '';
   figure.setAttribute('aria-busy', 'true');
-  const mounted = import('./mount.ts')
+  import('./mount.ts')
     .then(({ mountById }) => mountById(figure, id, { mode: 'article', search }))
     .catch((err: unknown) => {
       const p = document.createElement('p');
@@ -39,7 +39,6 @@ function mount(figure: HTMLElement): void {
       figure.append(p);
     })
     .finally(() => figure.removeAttribute('aria-busy'));
-  growing(figure, mounted);
 }
 
 /** Fills a block of questions (and mounts the demo it drives, if that has not started). */
@@ -120,12 +119,9 @@ function watch(): void {
 // ---- a jump stays where it lands
 // A link into the page (index.html#demo-<id>, the table of contents, a link to a note) puts its target at
 // the top of the window; then the demos near it mount, and those above it grow from their placeholders.
-// Chromium and Firefox keep the target in place with scroll anchoring, but anchoring keeps whichever element
-// it chose, and under load it was seen to leave the target thousands of pixels away; WebKit has none, and the
-// target would slide a screen or two down. So while a jump is held the page does the anchoring itself: the
-// browser's is off (overflow-anchor), and the target is put back at the top before every frame in which it
-// has moved, until the page has been still for a while. Any other scroll then is the reader's (a scrollbar)
-// or a script's, and ends the hold, as the reader's input does: their scroll wins.
+// Chromium and Firefox keep the target in place (scroll anchoring); WebKit has none, and the target
+// would slide a screen or two down. So the target is put back at the top on every frame in which it has
+// moved, until the page has been still for a while, or the reader scrolls (their scroll wins).
 const HOLD_QUIET_MS = 1200;
 const HOLD_MAX_MS = 12_000;
 /** What is still being filled in: a demo mounting, or a block of questions that has started (one not yet started is
@@ -151,31 +147,33 @@ function jumpTarget(): HTMLElement | null {
 
 function hold(target: HTMLElement): void {
   endHold?.();
-  const root = document.documentElement;
-  root.style.overflowAnchor = 'none';
   // Where a jump puts the target: its scroll-margin below the window's top.
   const margin = parseFloat(getComputedStyle(target).scrollMarginTop) || 0;
   const offset = (): number => target.getBoundingClientRect().top - margin;
   const start = performance.now();
   let still = start;
   let y = scrollY;
+  // Where the target is in the document: it moves when something above it grows or shrinks.
+  let at = offset() + y;
   let frame = 0;
   const end = (): void => {
     cancelAnimationFrame(frame);
-    root.style.overflowAnchor = '';
     endHold = null;
   };
   endHold = end;
   const check = (now: number): void => {
-    // The window was scrolled, and not by the hold: someone else scrolled.
-    if (scrollY !== y) return end();
     const off = offset();
-    const atBottom = scrollY + innerHeight >= root.scrollHeight - 1;
+    const atBottom = scrollY + innerHeight >= document.documentElement.scrollHeight - 1;
+    // The window scrolled while the target stayed where it was in the document: someone else scrolled (a scrollbar,
+    // a script). When the target moved too, the scroll was the browser's anchoring, which may have kept another element
+    // in place, or fallen short when a slow frame brought several changes at once: held on.
+    if (scrollY !== y && Math.abs(off) > 1 && Math.abs(off + scrollY - at) < 1) return end();
     if (Math.abs(off) > 1 && !(off > 0 && atBottom)) {
       window.scrollTo(scrollX, scrollY + off);
       still = now;
     }
     y = scrollY;
+    at = offset() + y;
     // A demo or a block of questions still being filled will grow: on a busy machine the next one may start more
     // than a quiet spell after the last one ended, so the quiet spell counts only while none is.
     const busy = document.querySelector(MOUNTING) !== null;
