@@ -41,16 +41,18 @@ function context(canvas: HTMLCanvasElement, antialias: boolean): WebGL2Rendering
 
 /**
  * A canvas and its WebGL2 context, or null where the browser gives none. A multisampled one is asked for first (on a
- * GPU that is the one kept, with nothing more to pay); if its renderer draws in software it is given back at once and
- * a second canvas gets one without samples.
+ * GPU that is the one kept, with nothing more to pay); if its renderer draws in software, a second canvas gets one
+ * without samples and the first is given back at once (or kept, if the browser gives no second).
  */
 export function stageContext(): { canvas: HTMLCanvasElement; context: WebGL2RenderingContext } | null {
   if (typeof WebGL2RenderingContext === 'undefined') return null;
   const canvas = stageCanvas();
   const first = context(canvas, true);
-  if (!first || !drawsInSoftware(rendererName(first))) return first ? { canvas, context: first } : null;
-  first.getExtension('WEBGL_lose_context')?.loseContext();
+  if (!first) return null;
+  if (!drawsInSoftware(rendererName(first))) return { canvas, context: first };
   const plain = stageCanvas();
   const second = context(plain, false);
-  return second ? { canvas: plain, context: second } : null;
+  if (!second) return { canvas, context: first };
+  first.getExtension('WEBGL_lose_context')?.loseContext();
+  return { canvas: plain, context: second };
 }
