@@ -146,8 +146,8 @@ function viewportSize(): { width: number; height: number } {
   return full ? { width: full.clientWidth, height: full.clientHeight } : { width: document.documentElement.clientWidth, height: window.innerHeight };
 }
 
-/** One side of the canvas, for a `need` of CSS pixels within a viewport's `most`: `need` rounded up to a step, or the
- * side it `has` while that holds `need` with at most one step more to spare. */
+/** One side of the canvas, for a `need` of CSS pixels with `most` left to the viewport's edge: `need` rounded up to a
+ * step (no further than that edge), or the side it `has` while that holds `need` with at most one step to spare. */
 function canvasSide(has: number, need: number, most: number): number {
   const fit = Math.min(most, Math.ceil(need / CANVAS_STEP) * CANVAS_STEP);
   return has >= need && has <= fit + CANVAS_STEP && has <= most ? has : fit;
@@ -176,8 +176,8 @@ function fitCanvas(renderer: WebGLRenderer, canvas: HTMLCanvasElement, placed: r
   left = Math.max(0, Math.floor(left));
   top = Math.max(0, Math.floor(top));
   renderer.getSize(canvasSize);
-  const w = canvasSide(canvasSize.x, Math.min(width, Math.ceil(right)) - left, width);
-  const h = canvasSide(canvasSize.y, Math.min(height, Math.ceil(bottom)) - top, height);
+  const w = canvasSide(canvasSize.x, Math.min(width, Math.ceil(right)) - left, width - left);
+  const h = canvasSide(canvasSize.y, Math.min(height, Math.ceil(bottom)) - top, height - top);
   if (w !== canvasSize.x || h !== canvasSize.y) renderer.setSize(Math.max(1, w), Math.max(1, h), true);
   const x = left + (document.fullscreenElement ? 0 : window.scrollX);
   const y = top + (document.fullscreenElement ? 0 : window.scrollY);
